@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.22)
+project(gitstar VERSION 0.1.0 DESCRIPTION "GIT* planning service" LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(GITSTAR_BUILD_SERVICE "Build the gRPC server, client and DDS mirror" ON)
+option(GITSTAR_BUILD_TESTS "Build the tests" ON)
+option(GITSTAR_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+set(GITSTAR_SANITIZE "" CACHE STRING "Comma-separated sanitizers for our code, e.g. address,undefined or thread")
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GitstarCompile)
+
+add_subdirectory(planner)
+if(GITSTAR_BUILD_SERVICE)
+  add_subdirectory(proto)
+  add_subdirectory(server)
+  add_subdirectory(client)
+endif()
+add_subdirectory(deploy)
+add_subdirectory(docs)
+
+if(GITSTAR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,1 @@
+# client: nothing to build yet.

@@ -1,0 +1,1 @@
+# deploy: nothing to build yet.

@@ -1,0 +1,25 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <ompl/base/Planner.h>
+
+namespace gitstar
+{
+    /** Creates planners by their wire and command-line names: gitstar, eitstar, rrtconnect, rrtstar,
+        informedrrtstar, bitstar, abitstar, aitstar. A name may carry a heuristic, "gitstar:paper". This is the one
+        place that maps names to planners, shared by gitstar-bench, the server and the RGP trainer. */
+    class PlannerFactory
+    {
+    public:
+        /** Throws std::invalid_argument naming the planner (or heuristic) when it is unknown. */
+        static ompl::base::PlannerPtr create(const std::string &name, const ompl::base::SpaceInformationPtr &si);
+
+        /** True if create() would accept this name. */
+        static bool isKnown(const std::string &name);
+
+        /** All planner names, without heuristic suffixes. */
+        static std::vector<std::string> names();
+    };
+}  // namespace gitstar

@@ -1,0 +1,1 @@
+# proto: nothing to build yet.
