@@ -13,9 +13,12 @@ function(gitstar_add_test_folder label)
     set(_target test_${_name})
     add_executable(${_target} ${_source})
     target_link_libraries(${_target} PRIVATE gitstar::planner GTest::gtest GTest::gmock GTest::gtest_main)
-    if(GITSTAR_BUILD_SERVICE AND TARGET gitstar_client)
-      target_link_libraries(${_target} PRIVATE gitstar_client)
-    endif()
+    # Service pieces, when built, are available to every test.
+    foreach(_lib gitstar_client gitstar_server_core gitstar_dds)
+      if(GITSTAR_BUILD_SERVICE AND TARGET ${_lib})
+        target_link_libraries(${_target} PRIVATE ${_lib})
+      endif()
+    endforeach()
     target_compile_definitions(${_target} PRIVATE
       GITSTAR_TEST_DATA_DIR="${GITSTAR_TEST_DATA_DIR}"
       GITSTAR_BINARY_DIR="${CMAKE_BINARY_DIR}"
