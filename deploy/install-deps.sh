@@ -1,7 +1,23 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package that building, testing and demoing gitstar needs.
 # Idempotent: packages already present are left alone. Works as root or through sudo.
+#
+#   install-deps.sh                   build, test and demo packages
+#   install-deps.sh --with-containers also the container tooling (podman, buildah, runc, debootstrap, ...)
+#   install-deps.sh --containers-only only the container tooling; deploy/build-image.sh calls this itself, so a
+#                                     plain build never pulls podman in
 set -euo pipefail
+
+groups=base
+case "${1:-}" in
+  "") ;;
+  --with-containers) groups="base containers" ;;
+  --containers-only) groups=containers ;;
+  *)
+    echo "usage: install-deps.sh [--with-containers | --containers-only]" >&2
+    exit 2
+    ;;
+esac
 
 if [ "$(id -u)" -eq 0 ]; then
   SUDO=()
@@ -25,17 +41,34 @@ PACKAGES=(
   # tests, benchmarks, plots
   libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox ompl-demos python3 python3-grpcio
   python3-protobuf prometheus openssl curl
+  # deploy structural tests (rendered Kubernetes and compose YAML)
+  python3-yaml
 )
+# kubectl renders the kustomize overlays in the deploy tests; keep any kubectl that is already there.
+if ! command -v kubectl >/dev/null 2>&1; then
+  PACKAGES+=(kubernetes-client)
+fi
+
+# Container tooling for deploy/build-image.sh and deploy/smoke-test.sh (see docs/deploy.md).
+CONTAINER_PACKAGES=(podman buildah runc uidmap fuse-overlayfs slirp4netns debootstrap catatonit)
+
+wanted=()
+for group in $groups; do
+  case "$group" in
+    base) wanted+=("${PACKAGES[@]}") ;;
+    containers) wanted+=("${CONTAINER_PACKAGES[@]}") ;;
+  esac
+done
 
 missing=()
-for p in "${PACKAGES[@]}"; do
+for p in "${wanted[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
     missing+=("$p")
   fi
 done
 
 if [ "${#missing[@]}" -eq 0 ]; then
-  echo "install-deps.sh: all ${#PACKAGES[@]} packages present"
+  echo "install-deps.sh: all ${#wanted[@]} packages present ($groups)"
   exit 0
 fi
 
