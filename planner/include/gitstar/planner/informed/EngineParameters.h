@@ -1,0 +1,26 @@
+#pragma once
+
+namespace gitstar
+{
+    namespace informed
+    {
+        /** The user-settable knobs of the engine, with EIT*'s upstream defaults. */
+        struct EngineParameters
+        {
+            /** Valid samples per batch. */
+            unsigned int batchSize{100u};
+            /** η in the k-nearest / r-disc connection formulas. */
+            double radiusFactor{1.001};
+            /** k-nearest (true) or r-disc (false) neighbourhoods. */
+            bool useKNearest{true};
+            /** Remove states that cannot improve the solution before each batch. */
+            bool usePruning{true};
+            /** Report the forward-tree state closest to the goal when no exact solution exists. */
+            bool trackApproximateSolutions{true};
+            /** Goals drawn from a sampleable goal region. */
+            unsigned int maxNumGoals{1u};
+            /** n_0: checks per edge at the coarsest sparse level; the level grows as n <- 2n + 1. */
+            unsigned int initialNumSparseCollisionChecks{1u};
+        };
+    }  // namespace informed
+}  // namespace gitstar

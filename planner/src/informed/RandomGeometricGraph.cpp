@@ -1,0 +1,475 @@
+#include "gitstar/planner/informed/RandomGeometricGraph.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <ompl/base/Goal.h>
+#include <ompl/base/OptimizationObjective.h>
+#include <ompl/util/GeometricEquations.h>
+
+namespace gitstar
+{
+    namespace informed
+    {
+        namespace
+        {
+            /** The reference implementation gives the informed sampler this many tries per draw. */
+            constexpr unsigned int kSamplerMaxCalls = 100u;
+            /** Samples are drawn in short runs between polls of the termination condition. */
+            constexpr unsigned int kTerminationPollInterval = 8u;
+
+            std::unique_ptr<ompl::NearestNeighborsGNATNoThreadSafety<StateId>> makeNearestNeighbours()
+            {
+                // The reference's GNAT shape: degree 8 (4..12), 50 points per leaf, no rebalancing.
+                return std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<StateId>>(8u, 4u, 12u, 50u, 500u,
+                                                                                           false);
+            }
+        }  // namespace
+
+        RandomGeometricGraph::RandomGeometricGraph(ompl::base::SpaceInformationPtr si, SearchFeatures *features)
+            : si_(std::move(si)), features_(features), nn_(makeNearestNeighbours())
+        {
+            nn_->setDistanceFunction([this](const StateId &a, const StateId &b)
+                                     { return si_->distance(states_[a].raw, states_[b].raw); });
+        }
+
+        RandomGeometricGraph::~RandomGeometricGraph()
+        {
+            clear();
+            for (ompl::base::State *raw : freeRaw_)
+            {
+                si_->freeState(raw);
+            }
+            if (candidate_ != nullptr)
+            {
+                si_->freeState(candidate_);
+            }
+        }
+
+        void RandomGeometricGraph::clear()
+        {
+            nn_->clear();
+            for (State &state : states_)
+            {
+                if (state.raw != nullptr)
+                {
+                    freeRaw_.push_back(state.raw);
+                }
+            }
+            for (const PendingSample &sample : pending_)
+            {
+                freeRaw_.push_back(sample.raw);
+            }
+            pending_.clear();
+            states_.clear();
+            freeIds_.clear();
+            starts_.clear();
+            goals_.clear();
+            numAlive_ = 0u;
+            k_ = 0u;
+            radius_ = 0.0;
+            ++tag_;
+            minPossibleCost_ = kInfiniteCost;
+            numSampled_ = 0u;
+            numNearestNeighbourCalls_ = 0u;
+            sampler_.reset();
+        }
+
+        void RandomGeometricGraph::setProblem(const ompl::base::ProblemDefinitionPtr &pdef)
+        {
+            clear();
+            pdef_ = pdef;
+            objective_ = pdef->getOptimizationObjective();
+        }
+
+        ompl::base::State *RandomGeometricGraph::allocateRaw()
+        {
+            if (freeRaw_.empty())
+            {
+                return si_->allocState();
+            }
+            ompl::base::State *raw = freeRaw_.back();
+            freeRaw_.pop_back();
+            return raw;
+        }
+
+        StateId RandomGeometricGraph::allocateState(ompl::base::State *raw)
+        {
+            StateId id;
+            if (freeIds_.empty())
+            {
+                id = static_cast<StateId>(states_.size());
+                states_.emplace_back();
+            }
+            else
+            {
+                id = freeIds_.back();
+                freeIds_.pop_back();
+            }
+            State &state = states_[id];
+            state.raw = raw;
+            state.alive = true;
+            state.isStart = false;
+            state.isGoal = false;
+            state.neighbourTag = 0u;
+            ++numAlive_;
+            return id;
+        }
+
+        StateId RandomGeometricGraph::addStart(const ompl::base::State *state)
+        {
+            ompl::base::State *raw = allocateRaw();
+            si_->copyState(raw, state);
+            const StateId id = allocateState(raw);
+            states_[id].isStart = true;
+            starts_.push_back(id);
+            nn_->add(id);
+            if (features_ != nullptr)
+            {
+                features_->onStateAdded(id, raw);
+            }
+            return id;
+        }
+
+        StateId RandomGeometricGraph::addGoal(const ompl::base::State *state)
+        {
+            ompl::base::State *raw = allocateRaw();
+            si_->copyState(raw, state);
+            const StateId id = allocateState(raw);
+            states_[id].isGoal = true;
+            goals_.push_back(id);
+            nn_->add(id);
+            if (features_ != nullptr)
+            {
+                features_->onStateAdded(id, raw);
+            }
+            return id;
+        }
+
+        void RandomGeometricGraph::computeLowerBounds(const ompl::base::State *raw, double &costToCome,
+                                                      double &costToGo, Effort &effortToCome) const
+        {
+            costToCome = kInfiniteCost;
+            effortToCome = kUnknownEffort;
+            for (const StateId start : starts_)
+            {
+                const ompl::base::State *startRaw = states_[start].raw;
+                costToCome = std::min(costToCome, objective_->motionCostHeuristic(startRaw, raw).value());
+                effortToCome =
+                    std::min(effortToCome, static_cast<Effort>(si_->getStateSpace()->validSegmentCount(startRaw, raw)));
+            }
+            costToGo = objective_->costToGo(raw, pdef_->getGoal().get()).value();
+        }
+
+        void RandomGeometricGraph::startsOrGoalsChanged()
+        {
+            for (State &state : states_)
+            {
+                if (state.alive)
+                {
+                    computeLowerBounds(state.raw, state.costToComeLowerBound, state.costToGoLowerBound,
+                                       state.effortToComeLowerBound);
+                }
+            }
+            for (const StateId goal : goals_)
+            {
+                states_[goal].costToGoLowerBound = 0.0;
+            }
+            minPossibleCost_ = kInfiniteCost;
+            for (const StateId start : starts_)
+            {
+                for (const StateId goal : goals_)
+                {
+                    minPossibleCost_ =
+                        std::min(minPossibleCost_,
+                                 objective_->motionCostHeuristic(states_[start].raw, states_[goal].raw).value());
+                }
+            }
+            if (!starts_.empty() && !goals_.empty())
+            {
+                sampler_ = objective_->allocInformedStateSampler(pdef_, kSamplerMaxCalls);
+            }
+            ++tag_;
+        }
+
+        bool RandomGeometricGraph::sampleBatch(std::size_t batchSize, double bestCost, bool pruneSamples,
+                                               const ompl::base::PlannerTerminationCondition &ptc)
+        {
+            if (!sampler_)
+            {
+                return false;
+            }
+            const ompl::base::Cost maxCost(bestCost);
+            unsigned int sincePoll = 0u;
+            while (pending_.size() < batchSize)
+            {
+                if (++sincePoll == kTerminationPollInterval)
+                {
+                    sincePoll = 0u;
+                    if (ptc())
+                    {
+                        return false;
+                    }
+                }
+                if (candidate_ == nullptr)
+                {
+                    candidate_ = allocateRaw();
+                }
+                // A direct informed sampler can fail to find an in-bounds sample within its call budget (likely in
+                // high dimensions with a long, thin ellipse). Such a draw produced no sample at all.
+                if (!sampler_->sampleUniform(candidate_, maxCost))
+                {
+                    continue;
+                }
+                ++numSampled_;
+                if (!si_->isValid(candidate_))
+                {
+                    if (features_ != nullptr)
+                    {
+                        features_->onInvalidSample(candidate_);
+                    }
+                    continue;
+                }
+                PendingSample sample{candidate_, 0.0, 0.0, 0u};
+                computeLowerBounds(candidate_, sample.costToComeLowerBound, sample.costToGoLowerBound,
+                                   sample.effortToComeLowerBound);
+                if (pruneSamples && sample.costToComeLowerBound + sample.costToGoLowerBound > bestCost)
+                {
+                    continue;
+                }
+                pending_.push_back(sample);
+                candidate_ = nullptr;
+            }
+            return true;
+        }
+
+        void RandomGeometricGraph::addPendingSamples(double bestCost)
+        {
+            const ompl::base::GoalPtr &goal = pdef_->getGoal();
+            nnScratch_.clear();
+            for (const PendingSample &sample : pending_)
+            {
+                const StateId id = allocateState(sample.raw);
+                State &state = states_[id];
+                state.costToComeLowerBound = sample.costToComeLowerBound;
+                state.costToGoLowerBound = sample.costToGoLowerBound;
+                state.effortToComeLowerBound = sample.effortToComeLowerBound;
+                if (goal->isSatisfied(sample.raw))
+                {
+                    state.isGoal = true;
+                    state.costToGoLowerBound = 0.0;
+                    goals_.push_back(id);
+                }
+                nnScratch_.push_back(id);
+                if (features_ != nullptr)
+                {
+                    features_->onStateAdded(id, sample.raw);
+                }
+            }
+            pending_.clear();
+            nn_->add(nnScratch_);
+            ++tag_;
+            updateConnectionParameters(bestCost);
+        }
+
+        void RandomGeometricGraph::collectPrunable(double bestCost, std::vector<StateId> &prunable) const
+        {
+            prunable.clear();
+            for (StateId id = 0u; id < states_.size(); ++id)
+            {
+                const State &state = states_[id];
+                if (state.alive && !state.isStart && !state.isGoal &&
+                    state.costToComeLowerBound + state.costToGoLowerBound > bestCost)
+                {
+                    prunable.push_back(id);
+                }
+            }
+        }
+
+        void RandomGeometricGraph::removeStates(const std::vector<StateId> &ids)
+        {
+            if (ids.empty())
+            {
+                return;
+            }
+            for (const StateId id : ids)
+            {
+                State &state = states_[id];
+                if (features_ != nullptr)
+                {
+                    features_->onStateRemoved(id);
+                }
+                for (const EdgeRecord &record : state.edges)
+                {
+                    auto &other = states_[record.neighbour].edges;
+                    const auto it = std::find_if(other.begin(), other.end(),
+                                                 [id](const EdgeRecord &r) { return r.neighbour == id; });
+                    if (it != other.end())
+                    {
+                        *it = other.back();
+                        other.pop_back();
+                    }
+                }
+                state.edges.clear();
+                state.neighbours.clear();
+                state.forward.children.clear();
+                state.reverse.children.clear();
+                state.alive = false;
+                freeIds_.push_back(id);
+                --numAlive_;
+            }
+            rebuildNearestNeighbours();
+            ++tag_;
+        }
+
+        void RandomGeometricGraph::rebuildNearestNeighbours()
+        {
+            nn_->clear();
+            nnScratch_.clear();
+            for (StateId id = 0u; id < states_.size(); ++id)
+            {
+                if (states_[id].alive)
+                {
+                    nnScratch_.push_back(id);
+                }
+            }
+            nn_->add(nnScratch_);
+        }
+
+        void RandomGeometricGraph::updateConnectionParameters(double bestCost)
+        {
+            const double q = static_cast<double>(std::max<std::size_t>(numAlive_, 2u));
+            const double n = static_cast<double>(si_->getStateDimension());
+            if (useKNearest_)
+            {
+                const double e = std::exp(1.0);
+                k_ = static_cast<unsigned int>(std::ceil(radiusFactor_ * (e + e / n) * std::log(q)));
+            }
+            else
+            {
+                const double measure = sampler_ && sampler_->hasInformedMeasure()
+                                           ? sampler_->getInformedMeasure(ompl::base::Cost(bestCost))
+                                           : si_->getSpaceMeasure();
+                radius_ = 2.0 * radiusFactor_ *
+                          std::pow((1.0 + 1.0 / n) * (measure / ompl::unitNBallMeasure(si_->getStateDimension())) *
+                                       (std::log(q) / q),
+                                   1.0 / n);
+            }
+        }
+
+        const std::vector<Neighbour> &RandomGeometricGraph::neighbours(StateId id)
+        {
+            State &state = states_[id];
+            if (state.neighbourTag == tag_)
+            {
+                return state.neighbours;
+            }
+            nnScratch_.clear();
+            ++numNearestNeighbourCalls_;
+            if (useKNearest_)
+            {
+                nn_->nearestK(id, k_, nnScratch_);
+            }
+            else
+            {
+                nn_->nearestR(id, radius_, nnScratch_);
+            }
+            state.neighbours.clear();
+            for (const StateId other : nnScratch_)
+            {
+                if (other == id || (state.isGoal && states_[other].isGoal))
+                {
+                    continue;
+                }
+                const EdgeRecord *record = findEdge(id, other);
+                if (record != nullptr && record->status == EdgeStatus::Invalid)
+                {
+                    continue;
+                }
+                state.neighbours.push_back(makeNeighbour(id, other));
+            }
+            state.neighbourTag = tag_;
+            return state.neighbours;
+        }
+
+        Neighbour RandomGeometricGraph::makeNeighbour(StateId from, StateId to) const
+        {
+            const ompl::base::State *a = states_[from].raw;
+            const ompl::base::State *b = states_[to].raw;
+            return Neighbour{to, objective_->motionCostHeuristic(a, b).value(),
+                             std::max(1u, si_->getStateSpace()->validSegmentCount(a, b))};
+        }
+
+        const EdgeRecord *RandomGeometricGraph::findEdge(StateId a, StateId b) const
+        {
+            for (const EdgeRecord &record : states_[a].edges)
+            {
+                if (record.neighbour == b)
+                {
+                    return &record;
+                }
+            }
+            return nullptr;
+        }
+
+        EdgeRecord *RandomGeometricGraph::findEdgeMutable(StateId a, StateId b)
+        {
+            for (EdgeRecord &record : states_[a].edges)
+            {
+                if (record.neighbour == b)
+                {
+                    return &record;
+                }
+            }
+            return nullptr;
+        }
+
+        EdgeRecord &RandomGeometricGraph::ensureEdge(StateId a, StateId b)
+        {
+            if (EdgeRecord *record = findEdgeMutable(a, b))
+            {
+                return *record;
+            }
+            states_[a].edges.push_back(EdgeRecord{b, 0u, EdgeStatus::Unknown});
+            return states_[a].edges.back();
+        }
+
+        void RandomGeometricGraph::setChecksDone(StateId a, StateId b, std::uint32_t checksDone)
+        {
+            ensureEdge(a, b).checksDone = checksDone;
+            ensureEdge(b, a).checksDone = checksDone;
+        }
+
+        void RandomGeometricGraph::markValid(StateId a, StateId b)
+        {
+            ensureEdge(a, b).status = EdgeStatus::Valid;
+            ensureEdge(b, a).status = EdgeStatus::Valid;
+        }
+
+        void RandomGeometricGraph::markInvalid(StateId a, StateId b)
+        {
+            ensureEdge(a, b).status = EdgeStatus::Invalid;
+            ensureEdge(b, a).status = EdgeStatus::Invalid;
+            const auto drop = [](std::vector<Neighbour> &list, StateId id) {
+                list.erase(std::remove_if(list.begin(), list.end(), [id](const Neighbour &n) { return n.id == id; }),
+                           list.end());
+            };
+            drop(states_[a].neighbours, b);
+            drop(states_[b].neighbours, a);
+        }
+
+        Effort RandomGeometricGraph::edgeEffort(StateId a, StateId b, std::uint32_t segments) const
+        {
+            const EdgeRecord *record = findEdge(a, b);
+            if (record == nullptr)
+            {
+                return segments;
+            }
+            if (record->status == EdgeStatus::Valid)
+            {
+                return 0u;
+            }
+            return segments > record->checksDone ? segments - record->checksDone : 0u;
+        }
+    }  // namespace informed
+}  // namespace gitstar
