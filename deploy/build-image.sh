@@ -5,9 +5,9 @@
 #                         [--save FILE] [--no-install]
 #   deploy/build-image.sh --print-runtime-packages [--bin-dir DIR]
 #
-# --binaries host copies gitstar-server, gitstar and the project's shared libraries from --bin-dir (default
-# build/bin; the libraries from its sibling lib/) instead of compiling inside the image. Use it only with
-# binaries built on Debian 12, which is what the runtime stage is.
+# --binaries host copies gitstar-server, gitstar (and gitstar-train when built) and the project's shared
+# libraries from --bin-dir (default build/bin; the libraries from its sibling lib/) instead of compiling inside
+# the image. Use it only with binaries built on Debian 12, which is what the runtime stage is.
 #
 # Under podman there is no registry to pull from, so the base image is made here: debootstrap a minimal
 # bookworm, tar it (without apt caches, docs, man pages and locales) and `podman import` it. The tarball is
@@ -136,6 +136,8 @@ else
     [ -x "$bin_dir/$f" ] || { echo "build-image.sh: $bin_dir/$f missing; build it first" >&2; exit 1; }
     cp "$bin_dir/$f" "$context/bin/"
   done
+  # The trainer is optional: the RGP training Job needs it, the service does not.
+  if [ -x "$bin_dir/gitstar-train" ]; then cp "$bin_dir/gitstar-train" "$context/bin/"; fi
   lib_dir="$(cd "$bin_dir/.." && pwd)/lib"
   if compgen -G "$lib_dir/*.so*" >/dev/null; then cp -P "$lib_dir"/*.so* "$context/lib/"; fi
 fi

@@ -110,6 +110,20 @@ def render(path):
     return [doc for doc in yaml.safe_load_all(result.stdout) if doc]
 
 
+def typed_decode_errors(docs):
+    """Decodes each workload into kubectl's Go types (`kubectl set image --local`), which catches wrong field types
+    such as a string where an integer belongs. Unknown fields pass: kubectl 1.20 does not know grpc probes."""
+    errors = []
+    for doc in docs:
+        if doc.get("kind") not in ("Deployment", "Job"):
+            continue
+        result = subprocess.run(["kubectl", "set", "image", "--local", "-f", "-", "*=decode-check:1", "-o", "name"],
+                                input=yaml.safe_dump(doc), capture_output=True, text=True, errors="replace")
+        if result.returncode != 0:
+            errors.append(f"{doc['kind']}/{doc['metadata']['name']}: {result.stderr.strip()}")
+    return errors
+
+
 def by_kind(docs, kind):
     return [doc for doc in docs if doc.get("kind") == kind]
 
@@ -479,6 +493,12 @@ def main():
         prometheus = yaml.safe_load(f)
 
     problems = run_checks(rendered, compose, prometheus, flags, metrics, defaults)
+    for overlay in OVERLAYS:
+        problems += [f"overlay {overlay}: {error}" for error in typed_decode_errors(rendered[overlay])]
+    broken = copy.deepcopy(rendered["dev"])
+    by_kind(broken, "Deployment")[0]["spec"]["template"]["spec"]["terminationGracePeriodSeconds"] = "long"
+    if options.self_test and not typed_decode_errors(broken):
+        problems.append("self-test: a string terminationGracePeriodSeconds decoded without error")
     if options.self_test and not problems:
         problems = self_test(rendered, compose, prometheus, flags, metrics, defaults)
     for problem in problems:
