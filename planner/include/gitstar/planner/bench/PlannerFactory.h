@@ -16,6 +16,9 @@ namespace gitstar
         /** Throws std::invalid_argument naming the planner (or heuristic) when it is unknown. */
         static ompl::base::PlannerPtr create(const std::string &name, const ompl::base::SpaceInformationPtr &si);
 
+        /** Throws the std::invalid_argument that create() would throw for this name, without building anything. */
+        static void validate(const std::string &name);
+
         /** True if create() would accept this name. */
         static bool isKnown(const std::string &name);
 

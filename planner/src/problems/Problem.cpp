@@ -1,0 +1,97 @@
+#include "gitstar/planner/problems/Problem.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "gitstar/planner/problems/DividingWalls.h"
+#include "gitstar/planner/problems/GoalEnclosure.h"
+#include "gitstar/planner/problems/RandomRectangles.h"
+
+namespace gitstar
+{
+    namespace problems
+    {
+        namespace
+        {
+            /** Hypercube problems are defined for any n >= 2; the cap only guards against typos such as 1000. */
+            constexpr unsigned int maxDimension = 64u;
+            /** The seed scan for instance k tries O(k) layouts; beyond this it is more likely a mistake. */
+            constexpr unsigned int maxInstance = 1000u;
+
+            std::string joined(const std::vector<std::string> &names)
+            {
+                std::string text;
+                for (const std::string &name : names)
+                {
+                    text += (text.empty() ? "" : ", ") + name;
+                }
+                return text;
+            }
+
+            void validateCommonFields(const ProblemSpec &spec)
+            {
+                if (spec.instance < 1u || spec.instance > maxInstance)
+                {
+                    throw std::invalid_argument("instance: must be in [1, " + std::to_string(maxInstance) + "], got " +
+                                                std::to_string(spec.instance));
+                }
+                if (!std::isfinite(spec.resolution) || spec.resolution <= 0.0 || spec.resolution > 1.0)
+                {
+                    throw std::invalid_argument(
+                        "resolution: must be in (0, 1] (a fraction of the maximum extent), got " +
+                        std::to_string(spec.resolution));
+                }
+            }
+
+            void validateDimension(const ProblemSpec &spec)
+            {
+                if (spec.dimension < 2u || spec.dimension > maxDimension)
+                {
+                    throw std::invalid_argument("dim: must be in [2, " + std::to_string(maxDimension) + "] for " +
+                                                spec.name + ", got " + std::to_string(spec.dimension));
+                }
+            }
+        }  // namespace
+
+        std::vector<std::string> builtinProblemNames()
+        {
+            return {"dividing_walls", "random_rectangles", "random_rectangles_pdt", "goal_enclosure",
+                    "goal_enclosure_wide"};
+        }
+
+        ProblemPtr makeProblem(const ProblemSpec &spec)
+        {
+            const std::vector<std::string> known = builtinProblemNames();
+            bool isKnown = false;
+            for (const std::string &name : known)
+            {
+                isKnown = isKnown || name == spec.name;
+            }
+            if (!isKnown)
+            {
+                throw std::invalid_argument("unknown problem '" + spec.name + "'; expected one of " + joined(known));
+            }
+            validateCommonFields(spec);
+            validateDimension(spec);
+
+            const unsigned int n = spec.dimension;
+            if (spec.name == "dividing_walls")
+            {
+                return makeDividingWalls(n, spec.resolution);
+            }
+            if (spec.name == "random_rectangles")
+            {
+                return makeRandomRectangles(RandomRectanglesVariant::Paper, n, spec.instance, spec.resolution);
+            }
+            if (spec.name == "random_rectangles_pdt")
+            {
+                return makeRandomRectangles(RandomRectanglesVariant::Pdt, n, spec.instance, spec.resolution);
+            }
+            if (spec.name == "goal_enclosure")
+            {
+                return makeGoalEnclosure(n, spec.resolution, GoalEnclosureVariant::Pdt);
+            }
+            return makeGoalEnclosure(n, spec.resolution, GoalEnclosureVariant::Wide);
+        }
+    }  // namespace problems
+}  // namespace gitstar
