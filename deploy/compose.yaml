@@ -1,7 +1,7 @@
 # gitstar-server plus a Prometheus that scrapes it, for one robot computer.
 #
 #   deploy/build-image.sh --binaries host        # or without --binaries: compile inside the image
-#   podman-compose -f deploy/compose.yaml up -d  # or: docker compose -f deploy/compose.yaml up -d
+#   docker compose -f deploy/compose.yaml up -d  # podman-compose: see docs/deploy.md (Debian's 1.0.3)
 #   gitstar --server 127.0.0.1:50051 health
 #   docker compose -f deploy/compose.yaml --profile dashboards up -d   # adds Grafana on 127.0.0.1:3000
 #
@@ -26,8 +26,8 @@ services:
       - --dds-domain=${ROS_DOMAIN_ID:-0}
     environment:
       GITSTAR_SERVER: ${GITSTAR_LISTEN:-127.0.0.1:50051}
-      # An optional Cyclone DDS configuration (interfaces, peers); empty means Cyclone's defaults.
-      CYCLONEDDS_URI: ${CYCLONEDDS_URI:-}
+      # To pin DDS to an interface or list unicast peers, add a Cyclone DDS configuration here, e.g.
+      # CYCLONEDDS_URI: '<CycloneDDS><Domain><General><Interfaces><NetworkInterface name="eth0"/></Interfaces></General></Domain></CycloneDDS>'
     user: "10001:10001"
     read_only: true
     tmpfs:
