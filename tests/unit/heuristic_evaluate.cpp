@@ -161,9 +161,10 @@ TEST(HeuristicEvaluate, FusedOperandsKeepOperandOrder)
 TEST(HeuristicEvaluate, ProgramIsCompactAndShallow)
 {
     const Program paper = builtinHeuristic("paper").compile();
-    EXPECT_LE(paper.instructionCount(), 20u) << paper.disassemble();
+    EXPECT_EQ(paper.instructionCount(), 14u) << paper.disassemble();
     EXPECT_LE(paper.stackDepth(), 3u) << paper.disassemble();
-    EXPECT_NE(paper.disassemble().find("sub_constant 3.141592653589793"), std::string::npos) << paper.disassemble();
+    EXPECT_NE(paper.disassemble().find("sub g_t 3.141592653589793\nsub U_t U_s\nabs top\n"), std::string::npos)
+        << paper.disassemble();
 }
 
 TEST(HeuristicEvaluate, CompileRejectsBadComponentCountsAndOverDeepTrees)

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -19,7 +18,7 @@ namespace gitstar
         /** A heuristic compiled to flat stack-machine code for the engine's inner loop. Evaluation walks a vector
             of small POD instructions with one switch, on a stack array of fixed size: no allocation, no virtual
             call, no recursion. Leaf operands are fused into the instruction that consumes them, which roughly
-            halves the instruction count of typical GP trees.
+            halves the instruction count of typical GP trees, and the top of the stack is kept in a register.
 
             A Program is immutable after compile() and evaluate() is const and reentrant, so one Program can be
             shared by threads. Its results equal Expression::evaluate() bit for bit. */
@@ -60,56 +59,89 @@ namespace gitstar
             std::string disassemble() const;
 
         private:
-            /** What an instruction does. "Terminal"/"Constant" variants take their right operand from the
-                terminal vector or constant pool instead of the stack; "Reverse" variants take it as the left
-                operand (for constant - expression and constant / expression). */
+            /** What an instruction does. Binary opcodes are named <operator><left><right> after where their
+                operands come from: Below (the value under the top of the stack), Top (the top of the stack),
+                Terminal (the terminal vector) or Constant (the instruction's immediate). Forms whose operands are
+                both leaves push their result. Within each form the operators appear in the order Add, Subtract,
+                Multiply, Divide, Min, Max, which the compiler relies on. */
             enum class OpCode : std::uint8_t
             {
                 PushTerminal,
                 PushConstant,
-                Log,
-                Sqrt,
-                Abs,
-                Negate,
-                Add,
-                Subtract,
-                Multiply,
-                Divide,
-                Min,
-                Max,
-                AddTerminal,
-                SubtractTerminal,
-                MultiplyTerminal,
-                DivideTerminal,
-                MinTerminal,
-                MaxTerminal,
-                AddConstant,
-                SubtractConstant,
-                MultiplyConstant,
-                DivideConstant,
-                MinConstant,
-                MaxConstant,
-                ReverseSubtractTerminal,
-                ReverseDivideTerminal,
-                ReverseSubtractConstant,
-                ReverseDivideConstant,
                 Store,
+                LogTop,
+                SqrtTop,
+                AbsTop,
+                NegateTop,
+                LogTerminal,
+                SqrtTerminal,
+                AbsTerminal,
+                NegateTerminal,
+                AddBelowTop,
+                SubtractBelowTop,
+                MultiplyBelowTop,
+                DivideBelowTop,
+                MinBelowTop,
+                MaxBelowTop,
+                AddTopTerminal,
+                SubtractTopTerminal,
+                MultiplyTopTerminal,
+                DivideTopTerminal,
+                MinTopTerminal,
+                MaxTopTerminal,
+                AddTopConstant,
+                SubtractTopConstant,
+                MultiplyTopConstant,
+                DivideTopConstant,
+                MinTopConstant,
+                MaxTopConstant,
+                AddTerminalTop,
+                SubtractTerminalTop,
+                MultiplyTerminalTop,
+                DivideTerminalTop,
+                MinTerminalTop,
+                MaxTerminalTop,
+                AddConstantTop,
+                SubtractConstantTop,
+                MultiplyConstantTop,
+                DivideConstantTop,
+                MinConstantTop,
+                MaxConstantTop,
+                AddTerminalTerminal,
+                SubtractTerminalTerminal,
+                MultiplyTerminalTerminal,
+                DivideTerminalTerminal,
+                MinTerminalTerminal,
+                MaxTerminalTerminal,
+                AddTerminalConstant,
+                SubtractTerminalConstant,
+                MultiplyTerminalConstant,
+                DivideTerminalConstant,
+                MinTerminalConstant,
+                MaxTerminalConstant,
+                AddConstantTerminal,
+                SubtractConstantTerminal,
+                MultiplyConstantTerminal,
+                DivideConstantTerminal,
+                MinConstantTerminal,
+                MaxConstantTerminal,
             };
 
+            /** One instruction; 16 bytes, so the code of a typical GP tree fits in a few cache lines. */
             struct Instruction
             {
                 OpCode code;
-                /** Terminal index, constant-pool index or key index, depending on code. */
-                std::uint32_t operand;
+                /** Left terminal index, or the key index for Store. */
+                std::uint8_t left;
+                /** Right terminal index. */
+                std::uint8_t right;
+                /** Constant operand, carried in the instruction so that no constant pool must be read. */
+                double constant;
             };
 
             class Compiler;
 
             std::vector<Instruction> code_;
-            std::vector<double> constants_;
-            /** Indices of the terminals read, so evaluate() saturates only those. */
-            std::array<std::uint8_t, kTerminalCount> usedTerminals_{};
-            std::size_t usedTerminalCount_{0};
             TerminalSet terminalsUsed_;
             std::size_t componentCount_{0};
             std::size_t stackDepth_{0};

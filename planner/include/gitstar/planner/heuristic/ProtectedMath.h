@@ -20,15 +20,11 @@ namespace gitstar
             +inf for unknown efforts, which therefore reads as 1e300), and so does every operator's result. */
         inline double saturate(double x)
         {
-            if (x < -kSaturationBound)
-            {
-                return -kSaturationBound;
-            }
-            if (x <= kSaturationBound)
-            {
-                return x;
-            }
-            return kSaturationBound;  // Too large, +inf or NaN (every comparison with NaN is false).
+            // Written as a min then a max so that it compiles to two branch-free instructions (minsd, maxsd):
+            // saturation sits on the dependency chain of every operator. The first comparison is false for NaN,
+            // which therefore becomes the upper bound.
+            const double below = x < kSaturationBound ? x : kSaturationBound;
+            return below > -kSaturationBound ? below : -kSaturationBound;
         }
 
         /** The operator kernels for already saturated arguments. The evaluator calls these directly because every
