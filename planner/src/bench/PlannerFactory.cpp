@@ -10,6 +10,9 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
+#include "gitstar/planner/EITstar.h"
+#include "gitstar/planner/GITstar.h"
+
 namespace gitstar
 {
     namespace
@@ -48,10 +51,23 @@ namespace gitstar
                     }};
         }
 
+        /** GIT* with the heuristic named after ':' (a built-in, a file or text), or its default heuristic. */
+        Entry gitstarEntry()
+        {
+            return {"gitstar", true,
+                    [](const ompl::base::SpaceInformationPtr &si, const std::string &heuristic) {
+                        return heuristic.empty() ? std::make_shared<GITstar>(si)
+                                                 : std::make_shared<GITstar>(si, heuristic);
+                    },
+                    [](const std::string &heuristic) { GITstar::resolveHeuristic(heuristic); }};
+        }
+
         /** Every planner we know, in the order names() lists them. Adding a planner is adding one entry. */
         const std::vector<Entry> &registry()
         {
             static const std::vector<Entry> entries{
+                gitstarEntry(),
+                omplEntry<EITstar>("eitstar"),
                 omplEntry<og::RRTConnect>("rrtconnect"),
                 omplEntry<og::RRTstar>("rrtstar"),
                 omplEntry<og::InformedRRTstar>("informedrrtstar"),
