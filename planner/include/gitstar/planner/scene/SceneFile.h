@@ -1,0 +1,66 @@
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gitstar/planner/scene/Scene.h"
+
+namespace gitstar
+{
+    namespace scene
+    {
+        /** Which robot a scene file asks for, and its parameters. */
+        struct RobotSpec
+        {
+            /** "chain" (URDF kinematic chain), "rigid_body" or "point". */
+            std::string type{"chain"};
+
+            // chain
+            /** The URDF text (a file is read when the scene is loaded; "builtin:panda7" gives the built-in arm). */
+            std::string urdfXml;
+            /** Where the URDF came from, for messages. */
+            std::string urdfSource;
+            /** Pose of the URDF root link in the world. */
+            Pose base;
+            /** Metres added around every primitive link shape. */
+            double padding{0.0};
+            bool selfCollision{true};
+            /** Link pairs whose collisions are ignored, on top of adjacent links. */
+            std::vector<std::pair<std::string, std::string>> allowedCollisions;
+
+            // rigid_body
+            /** "se2" or "se3". */
+            std::string space{"se3"};
+            /** The body's shapes in its own frame. */
+            std::vector<Shape> shapes;
+            /** Position bounds (x, y, z; z unused by se2). */
+            Eigen::Vector3d lower{Eigen::Vector3d::Constant(-1.0)};
+            Eigen::Vector3d upper{Eigen::Vector3d::Constant(1.0)};
+            /** Height of the plane an se2 body moves in. */
+            double height{0.0};
+
+            // point
+            /** Bounds of the R^n hypercube world, one entry per dimension. */
+            std::vector<double> pointLower, pointUpper;
+            /** Axis-aligned obstacle boxes in R^n as (lower, upper) corners. */
+            std::vector<std::pair<std::vector<double>, std::vector<double>>> boxes;
+        };
+
+        /** Everything a scene file describes: obstacles, robot, start, goal and planning settings. */
+        struct SceneFile
+        {
+            std::string name;
+            ScenePtr scene;
+            RobotSpec robot;
+            /** Start and goal in the robot's state coordinates (joint values; x y yaw; x y z qw qx qy qz; R^n). */
+            std::vector<double> start;
+            std::vector<double> goal;
+            /** Planning time the task is meant for, in seconds. */
+            double budget{5.0};
+            /** Motion checking resolution in metres: no point of the robot moves further between two checked
+                states of a motion (for the point robot: the Euclidean step). */
+            double resolution{0.002};
+        };
+    }  // namespace scene
+}  // namespace gitstar

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gitstar/planner/problems/Problem.h"
+#include "gitstar/planner/robot/RobotModel.h"
+#include "gitstar/planner/scene/BuiltinScenes.h"
+#include "gitstar/planner/scene/FclGeometry.h"
+#include "gitstar/planner/scene/SceneFile.h"
+
+namespace gitstar
+{
+    namespace scene
+    {
+        /** A planning problem from a scene file: the scene snapshot, its FCL geometry and the robot are built
+            once; every makeSetup() gives a new SpaceInformation with its own validity checker, so setups may
+            be used on different threads at the same time. */
+        class SceneProblem : public problems::Problem
+        {
+        public:
+            /** Throws std::invalid_argument if the robot cannot be built or start/goal have the wrong size. */
+            SceneProblem(SceneFile file, const std::string &baseDirectory);
+
+            std::string name() const override;
+            std::string label() const override;
+            unsigned int dimension() const override;
+            double defaultBudget() const override;
+            ompl::geometric::SimpleSetupPtr makeSetup() const override;
+
+            const SceneFile &file() const { return file_; }
+            const FclGeometryPtr &geometry() const { return geometry_; }
+            const robot::RobotModelPtr &robot() const { return robot_; }
+
+        private:
+            SceneFile file_;
+            FclGeometryPtr geometry_;
+            robot::RobotModelPtr robot_;
+        };
+
+        /** A built-in scene by name (see builtinSceneNames()) or a scene file path (ending in .yaml or .yml).
+            Throws std::invalid_argument naming the problem, or SceneLoadError for a bad file. */
+        problems::ProblemPtr makeSceneProblem(const std::string &nameOrFile);
+    }  // namespace scene
+}  // namespace gitstar

@@ -1,0 +1,98 @@
+#include "gitstar/planner/robot/ChainCollisionChecker.h"
+
+namespace gitstar
+{
+    namespace robot
+    {
+        ChainCollisionChecker::ChainCollisionChecker(KinematicChainPtr chain, scene::FclGeometryPtr geometry,
+                                                     bool selfCollision)
+            : chain_(std::move(chain)),
+              world_(std::move(geometry)),
+              selfCollision_(selfCollision),
+              linkToWorld_(chain_->links().size(), Eigen::Isometry3d::Identity()),
+              shapeBoxes_(chain_->shapes().size()),
+              request_(scene::booleanCollisionRequest())
+        {
+            for (const auto &shape : chain_->shapes())
+            {
+                shapeObjects_.push_back(std::make_unique<fcl::CollisionObjectd>(shape.fcl->geometry()));
+            }
+        }
+
+        Eigen::AlignedBox3d ChainCollisionChecker::place(const double *q)
+        {
+            chain_->forwardKinematics(q, linkToWorld_.data());
+            Eigen::AlignedBox3d robotBox;
+            const auto &shapes = chain_->shapes();
+            for (std::size_t i = 0; i < shapes.size(); ++i)
+            {
+                const Eigen::Isometry3d shapeToWorld = linkToWorld_[shapes[i].link] * shapes[i].origin;
+                shapeObjects_[i]->setTransform(shapeToWorld);
+                shapeBoxes_[i] = shapes[i].fcl->worldBox(shapeToWorld);
+                robotBox.extend(shapeBoxes_[i]);
+            }
+            return robotBox;
+        }
+
+        bool ChainCollisionChecker::check(const double *q, CollisionReport *report)
+        {
+            const Eigen::AlignedBox3d robotBox = place(q);
+            world_.restrictCandidates(robotBox);
+            const auto &shapes = chain_->shapes();
+            std::size_t hit = 0;
+            for (std::size_t i = 0; i < shapes.size(); ++i)
+            {
+                if (world_.collides(*shapeObjects_[i], shapeBoxes_[i], report != nullptr ? &hit : nullptr))
+                {
+                    if (report != nullptr)
+                    {
+                        const auto &geometry = *world_.geometry();
+                        *report = CollisionReport{true, chain_->links()[shapes[i].link].name,
+                                                  geometry.objectName(geometry.entries()[hit]), false};
+                    }
+                    return false;
+                }
+            }
+            if (selfCollision_)
+            {
+                for (const auto &[a, b] : chain_->selfCheckPairs())
+                {
+                    if (shapeBoxes_[a].intersects(shapeBoxes_[b]) &&
+                        scene::fclCollide(*shapeObjects_[a], *shapeObjects_[b], request_, result_))
+                    {
+                        if (report != nullptr)
+                        {
+                            *report = CollisionReport{true, chain_->links()[shapes[a].link].name,
+                                                      chain_->links()[shapes[b].link].name, true};
+                        }
+                        return false;
+                    }
+                }
+            }
+            return true;
+        }
+
+        bool ChainCollisionChecker::isCollisionFree(const double *q)
+        {
+            return check(q, nullptr);
+        }
+
+        CollisionReport ChainCollisionChecker::report(const double *q)
+        {
+            CollisionReport result;
+            check(q, &result);
+            return result;
+        }
+
+        double ChainCollisionChecker::clearance(const double *q)
+        {
+            place(q);
+            double best = std::numeric_limits<double>::infinity();
+            for (const auto &object : shapeObjects_)
+            {
+                best = std::min(best, world_.distance(*object));
+            }
+            return best;
+        }
+    }  // namespace robot
+}  // namespace gitstar
