@@ -30,7 +30,7 @@ fi
 
 PACKAGES=(
   # toolchain
-  build-essential cmake pkg-config git clang-format
+  build-essential cmake pkg-config git clang-format clang
   # planner library
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libboost-program-options-dev libode-dev libfcl-dev libccd-dev liboctomap-dev libeigen3-dev
