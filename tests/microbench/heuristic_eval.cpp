@@ -11,6 +11,7 @@
 #include "gitstar/planner/heuristic/Builtins.h"
 #include "gitstar/planner/heuristic/Heuristic.h"
 #include "gitstar/planner/heuristic/Parser.h"
+#include "gitstar/planner/heuristic/Program.h"
 #include "gitstar/planner/heuristic/ProtectedMath.h"
 
 using namespace gitstar::heuristic;
@@ -33,9 +34,9 @@ namespace
         return pool;
     }
 
-    void evaluateProgram(benchmark::State &state, const char *name)
+    void evaluateProgram(benchmark::State &state, const char *name, Program::Mode mode)
     {
-        const Program program = builtinHeuristic(name).compile();
+        const Program program = Program::compile(builtinHeuristic(name).components(), mode);
         const std::vector<std::vector<double>> pool = terminalPool();
         double keys[kMaxComponents];
         std::size_t i = 0;
@@ -48,17 +49,31 @@ namespace
         state.SetItemsProcessed(state.iterations());
     }
 
+    /** What the engine gets from Heuristic::compile(): the built-ins' native kernels. */
     void BM_ProgramPaper(benchmark::State &state)
     {
-        evaluateProgram(state, "paper");
+        evaluateProgram(state, "paper", Program::Mode::NativeWhenAvailable);
     }
     BENCHMARK(BM_ProgramPaper);
 
     void BM_ProgramEit(benchmark::State &state)
     {
-        evaluateProgram(state, "eit");
+        evaluateProgram(state, "eit", Program::Mode::NativeWhenAvailable);
     }
     BENCHMARK(BM_ProgramEit);
+
+    /** What every other (e.g. GP-evolved) heuristic gets: the instruction interpreter. */
+    void BM_InterpretedPaper(benchmark::State &state)
+    {
+        evaluateProgram(state, "paper", Program::Mode::Interpret);
+    }
+    BENCHMARK(BM_InterpretedPaper);
+
+    void BM_InterpretedEit(benchmark::State &state)
+    {
+        evaluateProgram(state, "eit", Program::Mode::Interpret);
+    }
+    BENCHMARK(BM_InterpretedEit);
 
     void BM_TreeWalkPaper(benchmark::State &state)
     {

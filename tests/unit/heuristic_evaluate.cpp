@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <random>
 
 #include "gitstar/planner/heuristic/Builtins.h"
 #include "gitstar/planner/heuristic/Heuristic.h"
@@ -158,9 +160,49 @@ TEST(HeuristicEvaluate, FusedOperandsKeepOperandOrder)
     EXPECT_EQ(key, -1.0);
 }
 
+TEST(HeuristicEvaluate, NativeKernelsEqualTheInterpreterBitForBit)
+{
+    std::mt19937_64 rng(5);
+    const double kSpecial[] = {0.0,
+                               -0.0,
+                               1e-13,
+                               1.0,
+                               -1.0,
+                               1e300,
+                               -1e308,
+                               std::numeric_limits<double>::infinity(),
+                               -std::numeric_limits<double>::infinity(),
+                               std::numeric_limits<double>::quiet_NaN()};
+    for (const std::string &name : builtinHeuristicNames())
+    {
+        const Heuristic heuristic = builtinHeuristic(name);
+        const Program native = heuristic.compile();
+        const Program interpreted = Program::compile(heuristic.components(), Program::Mode::Interpret);
+        ASSERT_TRUE(native.isNative()) << name;
+        ASSERT_FALSE(interpreted.isNative()) << name;
+        for (int trial = 0; trial < 20000; ++trial)
+        {
+            double terminals[kTerminalCount];
+            for (double &value : terminals)
+            {
+                value =
+                    rng() % 5 == 0 ? kSpecial[rng() % 10] : std::uniform_real_distribution<double>(-50.0, 50.0)(rng);
+            }
+            double fast[kMaxComponents];
+            double slow[kMaxComponents];
+            native.evaluate(terminals, fast);
+            interpreted.evaluate(terminals, slow);
+            ASSERT_EQ(std::memcmp(fast, slow, heuristic.componentCount() * sizeof(double)), 0) << name;
+        }
+    }
+    EXPECT_FALSE(parseHeuristic("(g_t, h_s)").compile().isNative());
+    // Structurally different but equivalent texts are not recognised; that only costs speed.
+    EXPECT_FALSE(parseHeuristic("(c_st + h_s + g_t, h_s + c_st, e_s + e_st + dbar_t)").compile().isNative());
+}
+
 TEST(HeuristicEvaluate, ProgramIsCompactAndShallow)
 {
-    const Program paper = builtinHeuristic("paper").compile();
+    const Program paper = Program::compile(builtinHeuristic("paper").components(), Program::Mode::Interpret);
     EXPECT_EQ(paper.instructionCount(), 14u) << paper.disassemble();
     EXPECT_LE(paper.stackDepth(), 3u) << paper.disassemble();
     EXPECT_NE(paper.disassemble().find("sub g_t 3.141592653589793\nsub U_t U_s\nabs top\n"), std::string::npos)

@@ -206,7 +206,7 @@ namespace gitstar
             std::size_t depth_{0};
         };
 
-        Program Program::compile(const std::vector<Expression> &components)
+        Program Program::compile(const std::vector<Expression> &components, Mode mode)
         {
             if (components.empty() || components.size() > kMaxComponents)
             {
@@ -220,11 +220,20 @@ namespace gitstar
                 compiler.component(components[k], k);
             }
             program.componentCount_ = components.size();
+            if (mode == Mode::NativeWhenAvailable)
+            {
+                program.native_ = findNativeKernel(components);
+            }
             return program;
         }
 
         void Program::evaluate(const double *terminals, double *keysOut) const
         {
+            if (native_ != nullptr)
+            {
+                native_(terminals, keysOut);
+                return;
+            }
             namespace k = saturated;
             // The top of the stack lives in `top`, a register, and only deeper values go to memory: nearly every
             // instruction consumes its predecessor's result, and a round trip through memory would put a

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gitstar/planner/heuristic/Expression.h"
+#include "gitstar/planner/heuristic/NativeKernels.h"
 #include "gitstar/planner/heuristic/Terminal.h"
 
 namespace gitstar
@@ -31,10 +32,19 @@ namespace gitstar
             /** An empty program with no components; evaluate() writes nothing. */
             Program() = default;
 
+            /** How compile() may evaluate. */
+            enum class Mode
+            {
+                /** Use a native kernel when the heuristic is a built-in that has one (see NativeKernels.h). */
+                NativeWhenAvailable,
+                /** Always interpret the instructions (to test or measure the interpreter). */
+                Interpret,
+            };
+
             /** Compiles one program that evaluates `components` in order. Throws std::invalid_argument unless
-                there are 1 to kMaxComponents components, and std::length_error if one needs a deeper stack than
-                kStackCapacity (never for expressions within kMaxExpressionDepth, so never for parsed ones). */
-            static Program compile(const std::vector<Expression> &components);
+                there are 1 to kMaxComponents components, and std::length_error if one is deeper than
+                kMaxExpressionDepth (never for parsed expressions). */
+            static Program compile(const std::vector<Expression> &components, Mode mode = Mode::NativeWhenAvailable);
 
             /** Evaluates every component for one terminal vector. `terminals` holds kTerminalCount values
                 indexed by Terminal (only the ones in terminalsUsed() are read, so the others may be left
@@ -42,6 +52,9 @@ namespace gitstar
                 1e300, -inf as -1e300). Writes componentCount() keys to keysOut, each finite and within
                 ±kSaturationBound. */
             void evaluate(const double *terminals, double *keysOut) const;
+
+            /** True if evaluate() runs a native kernel rather than the instructions. */
+            bool isNative() const { return native_ != nullptr; }
 
             /** Number of keys evaluate() writes. */
             std::size_t componentCount() const { return componentCount_; }
@@ -142,6 +155,7 @@ namespace gitstar
             class Compiler;
 
             std::vector<Instruction> code_;
+            NativeKernel native_{nullptr};
             TerminalSet terminalsUsed_;
             std::size_t componentCount_{0};
             std::size_t stackDepth_{0};
