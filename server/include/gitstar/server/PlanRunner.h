@@ -1,0 +1,47 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+
+#include <ompl/base/Planner.h>
+#include <ompl/geometric/SimpleSetup.h>
+
+#include "gitstar/server/Metrics.h"
+#include "gitstar/server/WorkerPool.h"
+
+namespace gitstar
+{
+    namespace server
+    {
+        /** A worker's planning machinery. It keeps one SimpleSetup (SpaceInformation, validity checker and
+            collision objects) for the world it planned in last, and one planner per planner id on it; a request
+            in the same world reuses them after planner->clear(), and a request in another world rebuilds them. */
+        class PlanRunner : public JobRunner
+        {
+        public:
+            PlanRunner(unsigned int workerIndex, Metrics &metrics);
+
+            void run(const PlanSessionPtr &session) override;
+
+        private:
+            struct Context
+            {
+                std::string worldKey;
+                ompl::geometric::SimpleSetupPtr setup;
+                std::shared_ptr<std::atomic<std::uint64_t>> collisionChecks;
+                std::shared_ptr<std::atomic<std::uint64_t>> samples;
+                std::map<std::string, ompl::base::PlannerPtr> planners;
+            };
+
+            Context &contextFor(const PlanningWorld &world);
+            ompl::base::PlannerPtr plannerFor(Context &context, const std::string &plannerId);
+
+            unsigned int workerIndex_;
+            Metrics &metrics_;
+            std::unique_ptr<Context> context_;
+        };
+    }  // namespace server
+}  // namespace gitstar

@@ -1,0 +1,74 @@
+#pragma once
+
+#include <condition_variable>
+#include <cstddef>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "gitstar/server/PlanSession.h"
+
+namespace gitstar
+{
+    namespace server
+    {
+        /** What a worker thread owns and reuses across requests (planner, SpaceInformation, collision objects). */
+        class JobRunner
+        {
+        public:
+            virtual ~JobRunner() = default;
+            /** Runs one plan to its FINAL update. Called on the worker's own thread only. */
+            virtual void run(const PlanSessionPtr &session) = 0;
+        };
+
+        /** A fixed set of planning threads and a bounded admission queue. Admission never waits: a request is
+            either queued or refused, so a full server answers RESOURCE_EXHAUSTED instead of piling up calls. */
+        class WorkerPool
+        {
+        public:
+            using RunnerFactory = std::function<std::unique_ptr<JobRunner>(unsigned int workerIndex)>;
+            /** Told (queued, running) after every change, under no lock of the pool's; for gauges. */
+            using LoadObserver = std::function<void(std::size_t queued, std::size_t running)>;
+
+            /** Starts workers threads; at most queueDepth requests wait while every worker is busy. */
+            WorkerPool(unsigned int workers, std::size_t queueDepth, const RunnerFactory &factory,
+                       LoadObserver observer = {});
+
+            /** Finishes every admitted job (cancel them first for a quick stop), then joins the threads. */
+            ~WorkerPool();
+
+            WorkerPool(const WorkerPool &) = delete;
+            WorkerPool &operator=(const WorkerPool &) = delete;
+
+            /** Queues a job, or returns false at once if the queue is full or the pool is stopping. */
+            bool trySubmit(PlanSessionPtr session);
+
+            /** Takes a job back out of the queue if no worker has started it; returns true if it was removed. */
+            bool withdraw(const PlanSessionPtr &session);
+
+            /** Stops admitting, lets workers finish what was admitted, and joins them. Idempotent. */
+            void stop();
+
+            unsigned int workers() const { return static_cast<unsigned int>(threads_.size()); }
+            std::size_t queueDepthLimit() const { return queueDepth_; }
+            std::size_t queued() const;
+            std::size_t running() const;
+
+        private:
+            void workerLoop(unsigned int index, std::unique_ptr<JobRunner> runner);
+            void notifyLoad();
+
+            LoadObserver observer_;
+            const std::size_t queueDepth_;
+            mutable std::mutex mutex_;
+            std::condition_variable wake_;
+            std::deque<PlanSessionPtr> queue_;
+            std::size_t running_{0};
+            bool stopping_{false};
+            std::vector<std::thread> threads_;
+        };
+    }  // namespace server
+}  // namespace gitstar

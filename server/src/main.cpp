@@ -1,0 +1,214 @@
+// gitstar-server: the planning service. See docs/service.md.
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include <grpcpp/ext/proto_server_reflection_plugin.h>
+#include <grpcpp/grpcpp.h>
+#include <grpcpp/health_check_service_interface.h>
+#include <ompl/util/Console.h>
+#include <prometheus/exposer.h>
+#include <pthread.h>
+#include <spdlog/sinks/stdout_sinks.h>
+#include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
+
+#include "gitstar/planner/Version.h"
+#include "gitstar/server/CpuQuota.h"
+#include "gitstar/server/PlanRunner.h"
+#include "gitstar/server/PlanningService.h"
+
+namespace
+{
+    struct Options
+    {
+        std::string listen{"127.0.0.1:50051"};
+        std::string metricsListen{"127.0.0.1:9464"};
+        unsigned int workers{0};
+        std::size_t queueDepth{16};
+        std::size_t sceneCacheBytes{256u << 20};
+        double maxBudget{60.0};
+        std::size_t maxMessageBytes{4u << 20};
+        double gracePeriod{5.0};
+        std::string logLevel{"info"};
+        std::string defaultPlanner;
+    };
+
+    /** Splits "host:port" and replaces the port. */
+    std::string withPort(const std::string &address, int port)
+    {
+        const auto colon = address.rfind(':');
+        return (colon == std::string::npos ? address : address.substr(0, colon)) + ":" + std::to_string(port);
+    }
+
+    template <typename Predicate>
+    bool waitFor(Predicate done, std::chrono::duration<double> limit)
+    {
+        const auto until = std::chrono::steady_clock::now() + limit;
+        while (!done())
+        {
+            if (std::chrono::steady_clock::now() >= until)
+            {
+                return false;
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+        return true;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    using namespace gitstar::server;
+
+    Options options;
+    CLI::App app{"gitstar-server: GIT*/EIT* motion planning over gRPC, with anytime streaming of improvements."};
+    app.set_config("--config", "", "Read options from this TOML/INI file (keys are the long option names)");
+    app.add_option("--listen", options.listen, "gRPC listen address; port 0 picks a free port")
+        ->envname("GITSTAR_LISTEN")
+        ->capture_default_str();
+    app.add_option("--metrics-listen", options.metricsListen,
+                   "Prometheus /metrics address; port 0 picks a free port, 'off' disables")
+        ->envname("GITSTAR_METRICS_LISTEN")
+        ->capture_default_str();
+    app.add_option("--workers", options.workers, "Planning worker threads; 0 means the cgroup CPU quota")
+        ->envname("GITSTAR_WORKERS")
+        ->capture_default_str();
+    app.add_option("--queue-depth", options.queueDepth,
+                   "Plans that may wait while all workers are busy; beyond that RESOURCE_EXHAUSTED")
+        ->envname("GITSTAR_QUEUE_DEPTH")
+        ->capture_default_str();
+    app.add_option("--scene-cache-bytes", options.sceneCacheBytes, "Byte budget of the LRU scene cache")
+        ->envname("GITSTAR_SCENE_CACHE_BYTES")
+        ->capture_default_str();
+    app.add_option("--max-budget", options.maxBudget, "Largest allowed_planning_time a request may ask for, in s")
+        ->envname("GITSTAR_MAX_BUDGET")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--max-message-bytes", options.maxMessageBytes,
+                   "Largest request message accepted; larger ones get RESOURCE_EXHAUSTED")
+        ->envname("GITSTAR_MAX_MESSAGE_BYTES")
+        ->capture_default_str();
+    app.add_option("--grace-period", options.gracePeriod,
+                   "On SIGTERM/SIGINT, seconds running plans may keep planning before they are cancelled")
+        ->envname("GITSTAR_GRACE_PERIOD")
+        ->capture_default_str();
+    app.add_option("--default-planner", options.defaultPlanner,
+                   "Planner for requests that name none (default: gitstar, else eitstar, else rrtconnect)")
+        ->envname("GITSTAR_DEFAULT_PLANNER");
+    app.add_option("--log-level", options.logLevel, "trace, debug, info, warn, error or off")
+        ->envname("GITSTAR_LOG_LEVEL")
+        ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
+        ->capture_default_str();
+    app.add_flag_callback(
+        "--version",
+        []
+        {
+            std::cout << "gitstar-server " << gitstar::version() << "\n";
+            throw CLI::Success();
+        },
+        "Print the version and exit");
+    CLI11_PARSE(app, argc, argv);
+
+    // Logs go to stderr; stdout carries only the "listening" line that scripts parse.
+    spdlog::set_default_logger(spdlog::stderr_logger_mt("gitstar-server"));
+    spdlog::set_level(spdlog::level::from_str(options.logLevel));
+    spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%e %l %v");
+    // OMPL's output handler is process-wide and its messages are unstructured; the server logs for it.
+    ompl::msg::noOutputHandler();
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+
+    // Signals are taken by sigwait() below; block them before any thread exists so none of them gets one.
+    sigset_t stopSignals;
+    sigemptyset(&stopSignals);
+    sigaddset(&stopSignals, SIGTERM);
+    sigaddset(&stopSignals, SIGINT);
+    pthread_sigmask(SIG_BLOCK, &stopSignals, nullptr);
+
+    const unsigned int workers = options.workers != 0 ? options.workers : availableCpus();
+    SceneCache cache(options.sceneCacheBytes);
+    Metrics metrics([&cache] { return cache.statistics(); });
+    metrics.setWorkers(workers);
+    WorkerPool pool(
+        workers, options.queueDepth,
+        [&metrics](unsigned int index) { return std::make_unique<PlanRunner>(index, metrics); },
+        [&metrics](std::size_t queued, std::size_t running)
+        {
+            metrics.setQueueDepth(static_cast<double>(queued));
+            metrics.setInflight(static_cast<double>(running));
+        });
+
+    ServiceSettings settings;
+    settings.limits.maxBudget = options.maxBudget;
+    settings.defaultPlanner = options.defaultPlanner;
+    settings.maxMessageBytes = options.maxMessageBytes;
+    PlanningService service(settings, pool, cache, metrics);
+
+    std::unique_ptr<prometheus::Exposer> exposer;
+    std::string metricsAddress = "off";
+    if (options.metricsListen != "off")
+    {
+        try
+        {
+            exposer = std::make_unique<prometheus::Exposer>(options.metricsListen, 2);
+        }
+        catch (const std::exception &error)
+        {
+            spdlog::critical("cannot serve metrics on {}: {}", options.metricsListen, error.what());
+            return 2;
+        }
+        for (const auto &collectable : metrics.collectables())
+        {
+            exposer->RegisterCollectable(collectable);
+        }
+        metricsAddress = withPort(options.metricsListen, exposer->GetListeningPorts().front());
+    }
+
+    grpc::EnableDefaultHealthCheckService(true);
+    grpc::reflection::InitProtoReflectionServerBuilderPlugin();
+    grpc::ServerBuilder builder;
+    int port = 0;
+    builder.AddListeningPort(options.listen, grpc::InsecureServerCredentials(), &port);
+    builder.SetMaxReceiveMessageSize(static_cast<int>(std::min<std::size_t>(options.maxMessageBytes, INT32_MAX)));
+    builder.RegisterService(&service);
+    std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
+    if (!server || port == 0)
+    {
+        spdlog::critical("cannot listen on {}", options.listen);
+        return 2;
+    }
+    server->GetHealthCheckService()->SetServingStatus(true);
+    const std::string grpcAddress = withPort(options.listen, port);
+
+    // One parseable line for scripts and tests that start the server on port 0.
+    std::printf("gitstar-server listening grpc=%s metrics=%s workers=%u\n", grpcAddress.c_str(), metricsAddress.c_str(),
+                workers);
+    std::fflush(stdout);
+    spdlog::info(
+        "start version={} grpc={} metrics={} workers={} queue_depth={} scene_cache_bytes={} max_budget={} "
+        "default_planner={}",
+        gitstar::version(), grpcAddress, metricsAddress, workers, options.queueDepth, options.sceneCacheBytes,
+        options.maxBudget, defaultPlannerName());
+
+    int signal = 0;
+    sigwait(&stopSignals, &signal);
+    spdlog::info("drain signal={} active_plans={} grace_period={}", signal, service.activeStreams(),
+                 options.gracePeriod);
+
+    // Drain: report NOT_SERVING and refuse new plans, let running plans use the grace period, then cancel
+    // what is left (each still gets its FINAL update) and stop.
+    server->GetHealthCheckService()->SetServingStatus(false);
+    service.beginDrain();
+    if (!waitFor([&] { return service.activeStreams() == 0; }, std::chrono::duration<double>(options.gracePeriod)))
+    {
+        spdlog::info("drain cancelling active_plans={}", service.activeStreams());
+        service.cancelAll(CancelReason::Shutdown);
+        waitFor([&] { return service.activeStreams() == 0; }, std::chrono::seconds(5));
+    }
+    server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(1));
+    pool.stop();
+    spdlog::info("stopped");
+    return 0;
+}
