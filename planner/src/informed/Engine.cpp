@@ -117,6 +117,7 @@ namespace gitstar
             ensureProblem();
             graph_->setRadiusFactor(parameters_.radiusFactor);
             graph_->setUseKNearest(parameters_.useKNearest);
+            graph_->setConnectStartsToGoals(parameters_.connectStartsToGoals);
             ptc_ = &ptc;
             updateStartsAndGoals(ptc, true);
             if (graph_->starts().empty())

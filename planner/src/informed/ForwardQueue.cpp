@@ -136,7 +136,8 @@ namespace gitstar
                 return lowestBound;
             }
             const Handle cheapest = minEffortWithEstimateAtMost(inflation * minEstimate);
-            if (slots_[cheapest].estimate < threshold)
+            // With negative costs the inflated bound can undercut every estimate; then no edge qualifies.
+            if (cheapest != kNone && slots_[cheapest].estimate < threshold)
             {
                 return cheapest;
             }

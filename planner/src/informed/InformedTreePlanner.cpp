@@ -34,6 +34,8 @@ namespace gitstar
             declareParam<unsigned int>("initial_num_sparse_collision_checks", this,
                                        &InformedTreePlanner::setInitialNumberOfSparseCollisionChecks,
                                        &InformedTreePlanner::getInitialNumberOfSparseCollisionChecks, "1:1:1000");
+            declareParam<bool>("connect_starts_to_goals", this, &InformedTreePlanner::setConnectStartsToGoals,
+                               &InformedTreePlanner::getConnectStartsToGoals, "0,1");
 
             const Engine *engine = engine_.get();
             addPlannerProgressProperty("iterations INTEGER",
@@ -140,6 +142,14 @@ namespace gitstar
         unsigned int InformedTreePlanner::getInitialNumberOfSparseCollisionChecks() const
         {
             return engine_->parameters().initialNumSparseCollisionChecks;
+        }
+        void InformedTreePlanner::setConnectStartsToGoals(bool connect)
+        {
+            engine_->parameters().connectStartsToGoals = connect;
+        }
+        bool InformedTreePlanner::getConnectStartsToGoals() const
+        {
+            return engine_->parameters().connectStartsToGoals;
         }
     }  // namespace informed
 }  // namespace gitstar

@@ -15,6 +15,10 @@ namespace gitstar
         {
             /** The reference implementation gives the informed sampler this many tries per draw. */
             constexpr unsigned int kSamplerMaxCalls = 100u;
+            /** Above this many states added since a neighbourhood was computed, a fresh query beats merging. */
+            constexpr std::size_t kMaxIncrementalCandidates = 1500u;
+            /** How many recently added states to remember for incremental updates. */
+            constexpr std::size_t kRecentlyAddedCapacity = 8192u;
             /** Samples are drawn in short runs between polls of the termination condition. */
             constexpr unsigned int kTerminationPollInterval = 8u;
 
@@ -69,6 +73,9 @@ namespace gitstar
             k_ = 0u;
             radius_ = 0.0;
             ++tag_;
+            recentlyAdded_.clear();
+            lastRemovalTag_ = tag_;
+            oldestIncrementalTag_ = tag_;
             minPossibleCost_ = kInfiniteCost;
             numSampled_ = 0u;
             numNearestNeighbourCalls_ = 0u;
@@ -112,6 +119,8 @@ namespace gitstar
             state.isStart = false;
             state.isGoal = false;
             state.neighbourTag = 0u;
+            state.nearest.clear();
+            state.nearestK = 0u;
             ++numAlive_;
             return id;
         }
@@ -124,6 +133,8 @@ namespace gitstar
             states_[id].isStart = true;
             starts_.push_back(id);
             nn_->add(id);
+            beginEpochWithAdditions();
+            noteAdded(id);
             if (features_ != nullptr)
             {
                 features_->onStateAdded(id, raw);
@@ -139,6 +150,8 @@ namespace gitstar
             states_[id].isGoal = true;
             goals_.push_back(id);
             nn_->add(id);
+            beginEpochWithAdditions();
+            noteAdded(id);
             if (features_ != nullptr)
             {
                 features_->onStateAdded(id, raw);
@@ -247,9 +260,11 @@ namespace gitstar
         {
             const ompl::base::GoalPtr &goal = pdef_->getGoal();
             nnScratch_.clear();
+            beginEpochWithAdditions();
             for (const PendingSample &sample : pending_)
             {
                 const StateId id = allocateState(sample.raw);
+                noteAdded(id);
                 State &state = states_[id];
                 state.costToComeLowerBound = sample.costToComeLowerBound;
                 state.costToGoLowerBound = sample.costToGoLowerBound;
@@ -268,7 +283,6 @@ namespace gitstar
             }
             pending_.clear();
             nn_->add(nnScratch_);
-            ++tag_;
             updateConnectionParameters(bestCost);
         }
 
@@ -320,6 +334,24 @@ namespace gitstar
             }
             rebuildNearestNeighbours();
             ++tag_;
+            lastRemovalTag_ = tag_;
+        }
+
+        void RandomGeometricGraph::beginEpochWithAdditions()
+        {
+            ++tag_;
+            if (recentlyAdded_.size() > kRecentlyAddedCapacity)
+            {
+                const std::size_t drop = recentlyAdded_.size() / 2u;
+                oldestIncrementalTag_ = recentlyAdded_[drop].first;
+                recentlyAdded_.erase(recentlyAdded_.begin(), recentlyAdded_.begin() + static_cast<long>(drop));
+            }
+        }
+
+        void RandomGeometricGraph::noteAdded(StateId id)
+        {
+            states_[id].addedTag = tag_;
+            recentlyAdded_.emplace_back(tag_, id);
         }
 
         void RandomGeometricGraph::rebuildNearestNeighbours()
@@ -364,40 +396,131 @@ namespace gitstar
             {
                 return state.neighbours;
             }
-            nnScratch_.clear();
             ++numNearestNeighbourCalls_;
+            updateNearest(id);
+            state.neighbours.clear();
+            for (const Neighbour &neighbour : state.nearest)
+            {
+                if (state.isGoal && states_[neighbour.id].isGoal)
+                {
+                    continue;
+                }
+                const EdgeRecord *record = findEdge(id, neighbour.id);
+                if (record != nullptr && record->status == EdgeStatus::Invalid)
+                {
+                    continue;
+                }
+                state.neighbours.push_back(neighbour);
+            }
+            if (connectStartsToGoals_ && (state.isStart || state.isGoal))
+            {
+                for (const StateId other : state.isStart ? goals_ : starts_)
+                {
+                    const EdgeRecord *record = findEdge(id, other);
+                    const bool listed = std::any_of(state.neighbours.begin(), state.neighbours.end(),
+                                                    [other](const Neighbour &n) { return n.id == other; });
+                    if (other != id && !listed && (record == nullptr || record->status != EdgeStatus::Invalid))
+                    {
+                        state.neighbours.push_back(makeNeighbour(id, other));
+                    }
+                }
+            }
+            state.neighbourTag = tag_;
+            return state.neighbours;
+        }
+
+        void RandomGeometricGraph::updateNearest(StateId id)
+        {
+            State &state = states_[id];
+            const std::uint64_t since = state.neighbourTag;
+            // r-disc radii change every batch, and a changed k changes every neighbourhood: query afresh.
+            bool incremental = useKNearest_ && state.nearestK == k_ && since != 0u && since >= oldestIncrementalTag_;
+            if (incremental && since < lastRemovalTag_)
+            {
+                // States were removed since: the old neighbourhood is still exact only if all its members remain.
+                for (const Neighbour &neighbour : state.nearest)
+                {
+                    const State &other = states_[neighbour.id];
+                    if (!other.alive || other.addedTag > since)
+                    {
+                        incremental = false;
+                        break;
+                    }
+                }
+            }
+            const auto first = std::upper_bound(recentlyAdded_.begin(), recentlyAdded_.end(), since,
+                                                [](std::uint64_t tag, const std::pair<std::uint64_t, StateId> &entry)
+                                                { return tag < entry.first; });
+            if (!incremental || static_cast<std::size_t>(recentlyAdded_.end() - first) > kMaxIncrementalCandidates)
+            {
+                queryNearest(id);
+                return;
+            }
+            // The k nearest of (old set - removed non-members + added) are the k nearest of (old k nearest + added).
+            const std::size_t capacity = k_ > 0u ? k_ - 1u : 0u;
+            for (auto it = first; it != recentlyAdded_.end(); ++it)
+            {
+                const StateId other = it->second;
+                if (other == id || !states_[other].alive || states_[other].addedTag != it->first)
+                {
+                    continue;
+                }
+                const double distance = si_->distance(state.raw, states_[other].raw);
+                if (state.nearest.size() >= capacity && !(distance < state.nearest.back().distance))
+                {
+                    continue;
+                }
+                const auto position = std::upper_bound(state.nearest.begin(), state.nearest.end(), distance,
+                                                       [](double d, const Neighbour &n) { return d < n.distance; });
+                state.nearest.insert(position, makeNeighbour(id, other, distance));
+                if (state.nearest.size() > capacity)
+                {
+                    state.nearest.pop_back();
+                }
+            }
+        }
+
+        void RandomGeometricGraph::queryNearest(StateId id)
+        {
+            State &state = states_[id];
+            nnScratch_.clear();
             if (useKNearest_)
             {
+                // GNAT counts the query state itself among the k, as the reference implementation relies on.
                 nn_->nearestK(id, k_, nnScratch_);
             }
             else
             {
                 nn_->nearestR(id, radius_, nnScratch_);
             }
-            state.neighbours.clear();
+            state.nearest.clear();
             for (const StateId other : nnScratch_)
             {
-                if (other == id || (state.isGoal && states_[other].isGoal))
+                if (other != id)
                 {
-                    continue;
+                    state.nearest.push_back(makeNeighbour(id, other, si_->distance(state.raw, states_[other].raw)));
                 }
-                const EdgeRecord *record = findEdge(id, other);
-                if (record != nullptr && record->status == EdgeStatus::Invalid)
-                {
-                    continue;
-                }
-                state.neighbours.push_back(makeNeighbour(id, other));
             }
-            state.neighbourTag = tag_;
-            return state.neighbours;
+            if (useKNearest_ && state.nearest.size() >= k_ && k_ > 0u)
+            {
+                state.nearest.resize(k_ - 1u);
+            }
+            state.nearestK = k_;
+        }
+
+        Neighbour RandomGeometricGraph::makeNeighbour(StateId from, StateId to, double distance) const
+        {
+            const ompl::base::State *a = states_[from].raw;
+            const ompl::base::State *b = states_[to].raw;
+            return Neighbour{to, distance, objective_->motionCostHeuristic(a, b).value(),
+                             std::max(1u, si_->getStateSpace()->validSegmentCount(a, b))};
         }
 
         Neighbour RandomGeometricGraph::makeNeighbour(StateId from, StateId to) const
         {
             const ompl::base::State *a = states_[from].raw;
             const ompl::base::State *b = states_[to].raw;
-            return Neighbour{to, objective_->motionCostHeuristic(a, b).value(),
-                             std::max(1u, si_->getStateSpace()->validSegmentCount(a, b))};
+            return makeNeighbour(from, to, si_->distance(a, b));
         }
 
         const EdgeRecord *RandomGeometricGraph::findEdge(StateId a, StateId b) const

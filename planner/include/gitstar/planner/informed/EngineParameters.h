@@ -21,6 +21,10 @@ namespace gitstar
             unsigned int maxNumGoals{1u};
             /** n_0: checks per edge at the coarsest sparse level; the level grows as n <- 2n + 1. */
             unsigned int initialNumSparseCollisionChecks{1u};
+            /** Make every start a neighbour of every goal, whatever the neighbourhood. Not in the reference EIT*:
+                it costs one sparse check per start-goal pair per batch (a blocked straight line fails at once) and
+                makes an unobstructed straight line the first solution, as BIT* and AIT* find it. */
+            bool connectStartsToGoals{true};
         };
     }  // namespace informed
 }  // namespace gitstar

@@ -94,7 +94,7 @@ namespace gitstar
                 bool operator()(Handle a, Handle b) const;
             };
 
-            /** Smallest (EFF, LB) among the elements with EST <= bound; the queue must hold one. */
+            /** Smallest (EFF, LB) among the elements with EST <= bound, or kNone. */
             Handle minEffortWithEstimateAtMost(double bound) const;
 
             static void eraseFrom(std::vector<Handle> &list, Handle handle);

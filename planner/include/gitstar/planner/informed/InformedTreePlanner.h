@@ -43,6 +43,8 @@ namespace gitstar
             unsigned int getMaxNumberOfGoals() const;
             void setInitialNumberOfSparseCollisionChecks(unsigned int numChecks);
             unsigned int getInitialNumberOfSparseCollisionChecks() const;
+            void setConnectStartsToGoals(bool connect);
+            bool getConnectStartsToGoals() const;
 
             const Engine &engine() const { return *engine_; }
 

@@ -41,6 +41,8 @@ namespace gitstar
 
             void setRadiusFactor(double factor) { radiusFactor_ = factor; }
             void setUseKNearest(bool useKNearest) { useKNearest_ = useKNearest; }
+            /** Whether starts and goals are always each other's neighbours. */
+            void setConnectStartsToGoals(bool connect) { connectStartsToGoals_ = connect; }
 
             /** Adds a start or goal (copied). Call startsOrGoalsChanged() once after adding a group of them. */
             StateId addStart(const ompl::base::State *state);
@@ -122,6 +124,14 @@ namespace gitstar
             EdgeRecord *findEdgeMutable(StateId a, StateId b);
             void updateConnectionParameters(double bestCost);
             void rebuildNearestNeighbours();
+            /** Records that states were added to the nearest-neighbour structure in a new epoch. */
+            void beginEpochWithAdditions();
+            void noteAdded(StateId id);
+            /** Brings state.nearest up to date: incrementally from the states added since it was computed when
+                that is exact and cheaper, else with a full query. */
+            void updateNearest(StateId id);
+            void queryNearest(StateId id);
+            Neighbour makeNeighbour(StateId from, StateId to, double distance) const;
 
             ompl::base::SpaceInformationPtr si_;
             SearchFeatures *features_;
@@ -141,10 +151,18 @@ namespace gitstar
 
             double radiusFactor_{1.001};
             bool useKNearest_{true};
+            bool connectStartsToGoals_{true};
             unsigned int k_{0u};
             double radius_{0.0};
             std::uint64_t tag_{1u};
             double minPossibleCost_{kInfiniteCost};
+
+            /** States added to the structure, in epoch order, for incremental neighbourhood updates. */
+            std::vector<std::pair<std::uint64_t, StateId>> recentlyAdded_;
+            /** Epoch of the last removal; neighbourhoods older than it must be validated. */
+            std::uint64_t lastRemovalTag_{0u};
+            /** Neighbourhoods older than this epoch cannot be updated incrementally (recentlyAdded_ was trimmed). */
+            std::uint64_t oldestIncrementalTag_{0u};
 
             std::uint64_t numSampled_{0u};
             std::uint64_t numNearestNeighbourCalls_{0u};

@@ -17,6 +17,8 @@ namespace gitstar
         struct Neighbour
         {
             StateId id{kNoState};
+            /** Metric distance (what the neighbourhood is defined by). */
+            double distance{0.0};
             /** ĉ: admissible edge cost. */
             double costHeuristic{0.0};
             /** Number of segments at full resolution (StateSpace::validSegmentCount). */
@@ -42,9 +44,15 @@ namespace gitstar
             ForwardVertex forward;
             ReverseVertex reverse;
 
-            /** Cached RGG neighbours, valid while neighbourTag equals the graph's tag. */
+            /** The graph epoch in which this state was added. */
+            std::uint64_t addedTag{0u};
+            /** Cached RGG neighbours, valid while neighbourTag equals the graph's epoch. */
             std::uint64_t neighbourTag{0u};
             std::vector<Neighbour> neighbours;
+            /** The unfiltered k nearest states, sorted by distance, and the k they were computed for: the basis for
+                updating the neighbourhood incrementally when a batch only adds states. */
+            std::vector<Neighbour> nearest;
+            unsigned int nearestK{0u};
 
             /** What is known about edges to other states (symmetric with the neighbour's copy). */
             std::vector<EdgeRecord> edges;
