@@ -6,6 +6,8 @@
 #include "gitstar/planner/problems/DividingWalls.h"
 #include "gitstar/planner/problems/GoalEnclosure.h"
 #include "gitstar/planner/problems/RandomRectangles.h"
+#include "gitstar/planner/scene/BuiltinScenes.h"
+#include "gitstar/planner/scene/SceneProblem.h"
 
 namespace gitstar
 {
@@ -26,6 +28,25 @@ namespace gitstar
                     text += (text.empty() ? "" : ", ") + name;
                 }
                 return text;
+            }
+
+            bool endsWith(const std::string &text, const std::string &suffix)
+            {
+                return text.size() >= suffix.size() &&
+                       text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+            }
+
+            /** Robot scenes: the built-in ones by name, or a scene file. */
+            bool namesScene(const std::string &name)
+            {
+                for (const std::string &scene : scene::builtinSceneNames())
+                {
+                    if (name == scene)
+                    {
+                        return true;
+                    }
+                }
+                return endsWith(name, ".yaml") || endsWith(name, ".yml");
             }
 
             void validateCommonFields(const ProblemSpec &spec)
@@ -55,12 +76,22 @@ namespace gitstar
 
         std::vector<std::string> builtinProblemNames()
         {
-            return {"dividing_walls", "random_rectangles", "random_rectangles_pdt", "goal_enclosure",
-                    "goal_enclosure_wide"};
+            std::vector<std::string> names{"dividing_walls", "random_rectangles", "random_rectangles_pdt",
+                                           "goal_enclosure", "goal_enclosure_wide"};
+            for (const std::string &scene : scene::builtinSceneNames())
+            {
+                names.push_back(scene);
+            }
+            return names;
         }
 
         ProblemPtr makeProblem(const ProblemSpec &spec)
         {
+            if (namesScene(spec.name))
+            {
+                // The robot's own model fixes the dimension and the collision resolution of a scene.
+                return scene::makeSceneProblem(spec.name);
+            }
             const std::vector<std::string> known = builtinProblemNames();
             bool isKnown = false;
             for (const std::string &name : known)
@@ -69,7 +100,8 @@ namespace gitstar
             }
             if (!isKnown)
             {
-                throw std::invalid_argument("unknown problem '" + spec.name + "'; expected one of " + joined(known));
+                throw std::invalid_argument("unknown problem '" + spec.name + "'; expected one of " + joined(known) +
+                                            ", or a scene file (.yaml)");
             }
             validateCommonFields(spec);
             validateDimension(spec);
