@@ -28,6 +28,7 @@ namespace
             const auto &si = setup->getSpaceInformation();
             const auto &pdef = setup->getProblemDefinition();
             graph = std::make_unique<RandomGeometricGraph>(si, nullptr);
+            graph->setConnectStartsToGoals(false);
             graph->setProblem(pdef);
             graph->addStart(pdef->getStartState(0));
             graph->addGoal(pdef->getGoal()->as<ompl::base::GoalState>()->getState());
@@ -137,4 +138,17 @@ TEST(EitstarGraph, EdgeMemoryIsSymmetricAndBlacklistLeavesNeighbourhoods)
     }
     fixture.graph->markValid(a, b);
     EXPECT_EQ(fixture.graph->edgeEffort(a, b, 10u), 0u);
+}
+
+TEST(EitstarGraph, StartsAndGoalsAreNeighboursWhenAsked)
+{
+    ompl::RNG::setSeed(5);
+    GraphFixture fixture(4u);
+    fixture.graph->setConnectStartsToGoals(true);
+    fixture.addBatch(500u, std::numeric_limits<double>::infinity());
+    const StateId start = fixture.graph->starts().front();
+    const StateId goal = fixture.graph->goals().front();
+    const auto &neighbours = fixture.graph->neighbours(start);
+    EXPECT_TRUE(std::any_of(neighbours.begin(), neighbours.end(), [goal](const Neighbour &n) { return n.id == goal; }));
+    EXPECT_EQ(neighbours.size(), fixture.graph->numNeighbours());  // k - 1 nearest plus the goal
 }
