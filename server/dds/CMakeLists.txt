@@ -24,6 +24,7 @@ idlc_generate(TARGET gitstar_dds_types
               DEFAULT_EXTENSIBILITY final)
 
 add_library(gitstar_dds STATIC
+  src/CommandLine.cpp
   src/DdsEcho.cpp
   src/DdsError.cpp
   src/DdsMirror.cpp
@@ -43,7 +44,7 @@ add_library(gitstar::dds ALIAS gitstar_dds)
 # The generated C types are public so that tests and tools can read samples with the Reader wrapper.
 target_include_directories(gitstar_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(gitstar_dds PUBLIC CycloneDDS::ddsc gitstar::planner
+target_link_libraries(gitstar_dds PUBLIC CycloneDDS::ddsc gitstar::planner CLI11::CLI11
                                   PRIVATE gitstar_dds_types nlohmann_json::nlohmann_json)
 gitstar_target_defaults(gitstar_dds)
 # Generated code is not ours to keep warning-free.
@@ -51,7 +52,7 @@ get_target_property(_gitstar_dds_generated gitstar_dds_types INTERFACE_SOURCES)
 set_source_files_properties(${_gitstar_dds_generated} PROPERTIES COMPILE_OPTIONS -w)
 
 add_executable(gitstar-dds-echo apps/gitstar_dds_echo.cpp)
-target_link_libraries(gitstar-dds-echo PRIVATE gitstar_dds CLI11::CLI11)
+target_link_libraries(gitstar-dds-echo PRIVATE gitstar_dds)
 gitstar_target_defaults(gitstar-dds-echo)
 install(TARGETS gitstar-dds-echo RUNTIME DESTINATION bin)
 
