@@ -42,7 +42,12 @@ namespace
     {
         std::string problem{"dividing_walls"};
         unsigned int dimension{4u};
-        std::string planners{"rrtconnect,bitstar,abitstar,aitstar"};
+        std::string planners{"gitstar,eitstar,rrtconnect,bitstar,abitstar,aitstar"};
+        std::string heuristic;
+        bool noPotentialField{false};
+        bool noDynamicImportance{false};
+        bool noAdaptiveInflation{false};
+        bool noAdaptiveTruncation{false};
         int runs{10};
         std::optional<double> time;
         std::int64_t seed{1};
@@ -102,22 +107,48 @@ namespace
         }
     }
 
-    std::vector<std::string> parsePlanners(const std::string &list)
+    bool isGitstar(const std::string &planner)
     {
-        const std::vector<std::string> planners = splitList(list);
+        return planner == "gitstar" || planner.rfind("gitstar:", 0u) == 0u || planner.rfind("gitstar@", 0u) == 0u;
+    }
+
+    /** The planner names to run: --heuristic and the GIT* feature switches are applied to every gitstar entry,
+        and each name is checked by building its planner once on the problem. */
+    std::vector<std::string> parsePlanners(const Arguments &arguments, const gitstar::problems::Problem &problem)
+    {
+        std::vector<std::string> planners = splitList(arguments.planners);
         if (planners.empty())
         {
             throw UsageError("--planners: no planner given; expected a comma-separated list");
         }
-        for (const std::string &planner : planners)
+        const auto si = problem.makeSetup()->getSpaceInformation();
+        for (std::string &planner : planners)
         {
+            if (isGitstar(planner))
+            {
+                if (!arguments.heuristic.empty() && planner.rfind("gitstar:", 0u) != 0u)
+                {
+                    planner.insert(7u, ":" + arguments.heuristic);
+                }
+                const std::pair<bool, const char *> switches[] = {
+                    {arguments.noPotentialField, "@use_potential_field=0"},
+                    {arguments.noDynamicImportance, "@use_dynamic_importance=0"},
+                    {arguments.noAdaptiveInflation, "@use_adaptive_inflation=0"},
+                    {arguments.noAdaptiveTruncation, "@use_adaptive_truncation=0"}};
+                for (const auto &[off, parameter] : switches)
+                {
+                    planner += off ? parameter : "";
+                }
+            }
             try
             {
-                gitstar::PlannerFactory::validate(planner);
+                gitstar::PlannerFactory::create(planner, si);
             }
             catch (const std::invalid_argument &error)
             {
-                throw UsageError(std::string("--planners: ") + error.what());
+                const bool fromHeuristicFlag = !arguments.heuristic.empty() && isGitstar(planner) &&
+                                               std::string(error.what()).find("heuristic") != std::string::npos;
+                throw UsageError(std::string(fromHeuristicFlag ? "--heuristic: " : "--planners: ") + error.what());
             }
         }
         return planners;
@@ -179,7 +210,7 @@ namespace
         validate(arguments);
         ompl::msg::setLogLevel(arguments.verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
         const gitstar::problems::ProblemPtr problem = makeProblem(arguments);
-        const std::vector<std::string> planners = parsePlanners(arguments.planners);
+        const std::vector<std::string> planners = parsePlanners(arguments, *problem);
         const double budget = arguments.time ? *arguments.time : problem->defaultBudget();
         const auto firstSeed = static_cast<std::uint32_t>(arguments.seed);
 
@@ -275,7 +306,17 @@ int main(int argc, char **argv)
     double time = 0.0;
     app.add_option("--problem", arguments.problem, problemNames)->capture_default_str();
     app.add_option("--dim", arguments.dimension, "dimension of the hypercube problems (>= 2)")->capture_default_str();
-    app.add_option("--planners", arguments.planners, "comma-separated list of " + plannerNames)->capture_default_str();
+    app.add_option("--planners", arguments.planners,
+                   "comma-separated list of " + plannerNames +
+                       "; gitstar:HEURISTIC picks a heuristic, NAME@param=value sets a declared planner parameter")
+        ->capture_default_str();
+    app.add_option("--heuristic", arguments.heuristic,
+                   "G-heuristic for every gitstar planner without one: a built-in name (paper, eit), a file, or text");
+    app.add_flag("--no-potential-field", arguments.noPotentialField, "gitstar: switch the potential field off");
+    app.add_flag("--no-dynamic-importance", arguments.noDynamicImportance, "gitstar: switch dynamic importance off");
+    app.add_flag("--no-adaptive-inflation", arguments.noAdaptiveInflation,
+                 "gitstar: inflation 1 after the first solution, as EIT*");
+    app.add_flag("--no-adaptive-truncation", arguments.noAdaptiveTruncation, "gitstar: no truncation, as EIT*");
     app.add_option("--runs", arguments.runs, "runs per planner, seeds seed .. seed + runs - 1")->capture_default_str();
     CLI::Option *timeOption = app.add_option("--time", time, "budget per run in seconds (default: the paper's)");
     app.add_option("--seed", arguments.seed, "seed of the first run")->capture_default_str();

@@ -84,16 +84,36 @@ namespace gitstar
             std::string planner;
             std::string heuristic;
             bool hasSuffix;
+            /** name=value pairs after '@', applied through the planner's declared parameters. */
+            std::vector<std::pair<std::string, std::string>> parameters;
         };
 
-        ParsedName parse(const std::string &name)
+        ParsedName parse(const std::string &fullName)
         {
+            // '@' cannot occur in heuristic text, so parameters are split off first.
+            std::vector<std::pair<std::string, std::string>> parameters;
+            const std::size_t at = fullName.find('@');
+            const std::string name = fullName.substr(0u, at);
+            for (std::size_t begin = at; begin != std::string::npos;)
+            {
+                const std::size_t end = fullName.find('@', begin + 1u);
+                const std::string assignment =
+                    fullName.substr(begin + 1u, end == std::string::npos ? end : end - begin - 1u);
+                const std::size_t equals = assignment.find('=');
+                if (equals == std::string::npos || equals == 0u)
+                {
+                    throw std::invalid_argument("planner '" + name + "': parameter '" + assignment +
+                                                "' must be name=value");
+                }
+                parameters.emplace_back(assignment.substr(0u, equals), assignment.substr(equals + 1u));
+                begin = end;
+            }
             const std::size_t colon = name.find(':');
             if (colon == std::string::npos)
             {
-                return {name, "", false};
+                return {name, "", false, parameters};
             }
-            return {name.substr(0u, colon), name.substr(colon + 1u), true};
+            return {name.substr(0u, colon), name.substr(colon + 1u), true, parameters};
         }
 
         const Entry *find(const std::string &planner)
@@ -148,7 +168,21 @@ namespace gitstar
     ompl::base::PlannerPtr PlannerFactory::create(const std::string &name, const ompl::base::SpaceInformationPtr &si)
     {
         const ParsedName parsed = parse(name);
-        return resolve(parsed, name).allocate(si, parsed.heuristic);
+        ompl::base::PlannerPtr planner = resolve(parsed, name).allocate(si, parsed.heuristic);
+        for (const auto &[parameter, value] : parsed.parameters)
+        {
+            if (!planner->params().hasParam(parameter))
+            {
+                throw std::invalid_argument("planner '" + parsed.planner + "' has no parameter '" + parameter + "'");
+            }
+            // ompl::base::ParamSet reports a bad value only through its return value (and the log).
+            if (!planner->params().setParam(parameter, value))
+            {
+                throw std::invalid_argument("planner '" + parsed.planner + "': bad value '" + value +
+                                            "' for parameter '" + parameter + "'");
+            }
+        }
+        return planner;
     }
 
     void PlannerFactory::validate(const std::string &name)
