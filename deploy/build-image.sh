@@ -62,10 +62,17 @@ log() { printf '[build-image %s] %s\n' "$(date +%H:%M:%S)" "$*" >&2; }
 
 # The Debian packages that own the shared libraries the binaries load (what the runtime stage installs).
 runtime_packages() {
-  local files=("$bin_dir/gitstar-server" "$bin_dir/gitstar")
+  local files=()
+  for f in gitstar-server gitstar gitstar-train; do [ -x "$bin_dir/$f" ] && files+=("$bin_dir/$f"); done
   ldd "${files[@]}" | awk '/=> \// { print $3 }' | sort -u | while read -r lib; do
     case "$lib" in "$repo"/* | */build*/lib/*) continue ;; esac
-    dpkg -S "$(readlink -f "$lib")" 2>/dev/null | cut -d: -f1 || echo "UNOWNED:$lib"
+    # dpkg records the path a package ships (/lib/... on Debian 12), which may differ from the resolved one.
+    local real owner=""
+    real="$(readlink -f "$lib")"
+    for candidate in "$lib" "$real" "${real#/usr}" "$(dirname "$lib")/$(basename "$real")"; do
+      owner="$(dpkg -S "$candidate" 2>/dev/null | head -1 | cut -d: -f1)" && [ -n "$owner" ] && break
+    done
+    echo "${owner:-UNOWNED:$lib}"
   done | sort -u
 }
 

@@ -4,7 +4,8 @@
 #   1. `gitstar health` against the container reports SERVING (and the image's own HEALTHCHECK passes);
 #   2. a plan through the container streams improvements, then a FINAL update;
 #   3. /metrics answers with the server's metrics;
-#   4. SIGTERM during a running plan drains it and stops the container with exit code 0 within the grace period;
+#   4. SIGTERM during a running plan lets it finish, then stops the container with exit code 0 within the grace
+#      period;
 #   5. `podman save --format oci-archive` writes the image archive into the artifact directory.
 #
 #   deploy/smoke-test.sh [--bin-dir DIR] [--artifact-dir DIR] [--tag NAME] [--no-build]
@@ -48,6 +49,7 @@ cleanup() {
   if [ "$rc" -ne 0 ] && podman container exists "$container" 2>/dev/null; then
     echo "--- container log ---" >&2
     podman logs "$container" 2>&1 | tail -40 >&2 || true
+    [ -s "$work/podman.log" ] && { echo "--- podman ---" >&2; tail -20 "$work/podman.log" >&2; }
   fi
   podman rm -f -t 0 "$container" >/dev/null 2>&1 || true
   [ -n "${plan_pid:-}" ] && kill "$plan_pid" 2>/dev/null
@@ -85,7 +87,7 @@ podman run -d --name "$container" --runtime runc --network=host --pull=never --i
   --read-only --tmpfs /tmp --cap-drop ALL --security-opt no-new-privileges \
   -e GITSTAR_SERVER="$address" \
   "$tag" --listen "$address" --metrics-listen "127.0.0.1:$metrics_port" --workers 2 \
-  --grace-period "$grace_period" --log-level info >/dev/null
+  --grace-period "$grace_period" --log-level info >/dev/null 2>>"$work/podman.log"
 
 # 1. health
 deadline=$(($(date +%s) + 60))
@@ -96,12 +98,20 @@ until health="$("$cli" --server "$address" health --timeout 2 2>/dev/null)"; do
 done
 [ "$health" = SERVING ] || fail "health answered '$health'"
 step "gitstar health: $health"
-podman healthcheck run "$container" >/dev/null 2>&1 || fail "the image's HEALTHCHECK (gitstar health inside) failed"
+# Without systemd, podman cannot schedule health checks (it logs that), but runs one on request.
+podman healthcheck run "$container" >/dev/null 2>>"$work/podman.log" || fail "the image's HEALTHCHECK (gitstar health inside) failed"
 step "image HEALTHCHECK passed"
 
-# 2. a plan streams improvements, then FINAL
-"$cli" --server "$address" plan --problem dividing_walls --dim 4 --time 1 --format json >"$work/plan.jsonl" ||
-  fail "gitstar plan failed: $(cat "$work/plan.jsonl")"
+# 2. a plan streams improvements, then FINAL. An anytime planner, because a one-shot planner such as RRT-Connect
+#    may finish before its first solution is streamed as an improvement: the best one the server offers.
+planners="$("$cli" --server "$address" info | sed -n 's/^planners: *//p' | tr -d ' ' | tr ',' ' ')"
+anytime=""
+for candidate in gitstar eitstar bitstar aitstar rrtstar; do
+  case " $planners " in *" $candidate "*) anytime="$candidate"; break ;; esac
+done
+[ -n "$anytime" ] || fail "the server offers no anytime planner (planners: $planners)"
+"$cli" --server "$address" plan --problem dividing_walls --dim 4 --time 1 --planner "$anytime" --format json \
+  >"$work/plan.jsonl" || fail "gitstar plan failed: $(cat "$work/plan.jsonl")"
 python3 - "$work/plan.jsonl" <<'EOF' || fail "the plan stream is not improvements followed by FINAL"
 import json, sys
 updates = [json.loads(line) for line in open(sys.argv[1]) if line.strip()]
@@ -111,7 +121,7 @@ assert kinds and kinds[-1] == "FINAL" and kinds.count("FINAL") == 1, kinds
 assert improved, "no IMPROVED update before FINAL"
 costs = [u["cost"] for u in improved]
 assert all(b <= a + 1e-9 for a, b in zip(costs, costs[1:])), f"costs rise: {costs}"
-print(f"  {len(improved)} improvements, costs {costs[0]:.4f} -> {costs[-1]:.4f}, final {updates[-1]['code']}")
+print(f"  {updates[-1]['planner']}: {len(improved)} improvements, costs {costs[0]:.4f} -> {costs[-1]:.4f}, final {updates[-1]['code']}")
 EOF
 step "plan streamed through the container"
 
@@ -121,27 +131,38 @@ grep -q '^gitstar_workers 2' "$work/metrics.txt" || fail "/metrics lacks gitstar
 grep -q '^gitstar_plan_requests_total' "$work/metrics.txt" || fail "/metrics lacks gitstar_plan_requests_total"
 step "/metrics answered ($(grep -c '^gitstar_' "$work/metrics.txt") gitstar_ samples)"
 
-# 4. SIGTERM while a plan runs: the plan still gets its FINAL update, the server exits 0 within the grace period.
-"$cli" --server "$address" plan --problem dividing_walls --dim 4 --time 30 --format json >"$work/drain.jsonl" 2>&1 &
+# 4. SIGTERM while a plan runs: the server stops taking plans but lets the running one use its budget (shorter
+#    than the grace period), so the plan ends with SUCCESS after the signal, and the server then exits with 0.
+#    RRT* is anytime and always uses its whole budget, so the plan is still running when SIGTERM arrives.
+plan_budget=4
+"$cli" --server "$address" plan --problem dividing_walls --dim 4 --time "$plan_budget" --planner rrtstar \
+  --format json >"$work/drain.jsonl" 2>&1 &
 plan_pid=$!
-sleep 2
+sleep 1.5
 stop_started=$(date +%s.%N)
-podman stop -t "$((grace_period + 10))" "$container" >/dev/null
+podman stop -t "$((grace_period + 10))" "$container" >/dev/null 2>>"$work/podman.log"
 stop_seconds="$(python3 -c "import time; print(f'{time.time() - $stop_started:.1f}')")"
 wait "$plan_pid" || fail "the running plan did not end cleanly on SIGTERM: $(tail -2 "$work/drain.jsonl")"
 plan_pid=""
-tail -1 "$work/drain.jsonl" | grep -q '"kind":"FINAL"' || fail "the drained plan got no FINAL update"
+python3 - "$work/drain.jsonl" "$plan_budget" <<'CHECK' || fail "the plan running at SIGTERM was not allowed to finish"
+import json, sys
+final = json.loads(open(sys.argv[1]).read().splitlines()[-1])
+assert final["kind"] == "FINAL" and final["code"] == "SUCCESS", final.get("code")
+assert final["elapsed"] >= 0.9 * float(sys.argv[2]), f"ended after {final['elapsed']} s"
+print(f"  the running plan finished during the drain: {final['code']} after {final['elapsed']:.2f} s")
+CHECK
 exit_code="$(podman inspect --format '{{.State.ExitCode}}' "$container")"
 [ "$exit_code" = 0 ] || fail "container exit code $exit_code after SIGTERM"
-python3 -c "import sys; sys.exit(0 if $stop_seconds < $grace_period + 5 else 1)" ||
+python3 -c "import sys; sys.exit(0 if $stop_seconds < $grace_period else 1)" ||
   fail "stopping took $stop_seconds s, beyond the grace period $grace_period s"
-podman logs "$container" 2>&1 | grep -q 'drain' || fail "the server did not log its drain"
+podman logs "$container" >"$work/server.log" 2>&1
+grep -q ' info drain ' "$work/server.log" || fail "the server did not log its drain"
 step "SIGTERM: drained and stopped with exit code 0 in $stop_seconds s (grace period $grace_period s)"
 
 # 5. the OCI archive artifact
 archive="$artifact_dir/gitstar-server-image.oci.tar"
 rm -f "$archive"
-podman save --format oci-archive -o "$archive" "$tag"
+podman save -q --format oci-archive -o "$archive" "$tag"
 tar -tf "$archive" | grep -q '^index.json$' || fail "$archive is not an OCI archive"
 step "saved $archive ($(du -h "$archive" | cut -f1))"
 step "PASS"

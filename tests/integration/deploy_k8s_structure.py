@@ -255,6 +255,10 @@ def check_fleet(failures, overlay, docs, flags, metrics, defaults):
     metrics_port = port_of(settings["metrics-listen"])
     failures.check(settings["listen"].startswith("0.0.0.0:") or settings["listen"].startswith("[::]:"), where,
                    f"--listen must bind every interface in a pod, got {settings['listen']}")
+    # Issue 7: plaintext on a non-loopback address needs an explicit --insecure, once the server has that flag.
+    if "--insecure" in flags and "tls-cert" not in settings:
+        failures.check("insecure" in settings, where,
+                       "plaintext on a pod address needs --insecure (or --tls-cert/--tls-key)")
     named_ports = {p.get("name"): p["containerPort"] for p in server.get("ports") or []}
     failures.check(named_ports.get("grpc") == grpc_port, where,
                    f"container port grpc ({named_ports.get('grpc')}) != --listen port {grpc_port}")
