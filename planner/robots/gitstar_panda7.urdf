@@ -17,7 +17,7 @@
   </link>
   <link name="panda_link2">
     <collision name="capsule_0">
-      <origin xyz="0 -0.085 0" rpy="1.570796 0 0"/>
+      <origin xyz="0 -0.085 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.07" length="0.17"/></geometry>
     </collision>
   </link>
@@ -27,13 +27,13 @@
       <geometry><cylinder radius="0.065" length="0.15"/></geometry>
     </collision>
     <collision name="capsule_1">
-      <origin xyz="0.04125 0 0" rpy="0 1.570796 0"/>
+      <origin xyz="0.04125 0 0" rpy="0 1.5707963267948966 0"/>
       <geometry><cylinder radius="0.065" length="0.0825"/></geometry>
     </collision>
   </link>
   <link name="panda_link4">
     <collision name="capsule_0">
-      <origin xyz="-0.04125 0.05 0" rpy="-0.880996 -1.570796 0"/>
+      <origin xyz="-0.04125 0.05 0" rpy="-0.8809962820612885 -1.5707963267948966 0"/>
       <geometry><cylinder radius="0.065" length="0.129639"/></geometry>
     </collision>
   </link>
@@ -45,7 +45,7 @@
   </link>
   <link name="panda_link6">
     <collision name="capsule_0">
-      <origin xyz="0.044 0 0" rpy="0 1.570796 0"/>
+      <origin xyz="0.044 0 0" rpy="0 1.5707963267948966 0"/>
       <geometry><cylinder radius="0.06" length="0.088"/></geometry>
     </collision>
   </link>
@@ -65,42 +65,42 @@
   <joint name="panda_joint2" type="revolute">
     <parent link="panda_link1"/>
     <child link="panda_link2"/>
-    <origin xyz="0 0 0" rpy="-1.570796 0 0"/>
+    <origin xyz="0 0 0" rpy="-1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-1.7628" upper="1.7628" velocity="2.175" effort="87"/>
   </joint>
   <joint name="panda_joint3" type="revolute">
     <parent link="panda_link2"/>
     <child link="panda_link3"/>
-    <origin xyz="0 -0.316 0" rpy="1.570796 0 0"/>
+    <origin xyz="0 -0.316 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.8973" upper="2.8973" velocity="2.175" effort="87"/>
   </joint>
   <joint name="panda_joint4" type="revolute">
     <parent link="panda_link3"/>
     <child link="panda_link4"/>
-    <origin xyz="0.0825 0 0" rpy="1.570796 0 0"/>
+    <origin xyz="0.0825 0 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-3.0718" upper="-0.0698" velocity="2.175" effort="87"/>
   </joint>
   <joint name="panda_joint5" type="revolute">
     <parent link="panda_link4"/>
     <child link="panda_link5"/>
-    <origin xyz="-0.0825 0.384 0" rpy="-1.570796 0 0"/>
+    <origin xyz="-0.0825 0.384 0" rpy="-1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.8973" upper="2.8973" velocity="2.61" effort="12"/>
   </joint>
   <joint name="panda_joint6" type="revolute">
     <parent link="panda_link5"/>
     <child link="panda_link6"/>
-    <origin xyz="0 0 0" rpy="1.570796 0 0"/>
+    <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-0.0175" upper="3.7525" velocity="2.61" effort="12"/>
   </joint>
   <joint name="panda_joint7" type="revolute">
     <parent link="panda_link6"/>
     <child link="panda_link7"/>
-    <origin xyz="0.088 0 0" rpy="1.570796 0 0"/>
+    <origin xyz="0.088 0 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.8973" upper="2.8973" velocity="2.61" effort="12"/>
   </joint>
@@ -127,7 +127,7 @@
   <joint name="panda_hand_joint" type="fixed">
     <parent link="panda_link8"/>
     <child link="panda_hand"/>
-    <origin xyz="0 0 0" rpy="0 0 -0.785398"/>
+    <origin xyz="0 0 0" rpy="0 0 -0.7853981633974483"/>
   </joint>
   <!-- Tool centre point between the fingertips. -->
   <link name="panda_tcp"/>

@@ -1,5 +1,7 @@
 #include "gitstar/planner/robot/ChainCollisionChecker.h"
 
+#include "gitstar/planner/scene/SegmentDistance.h"
+
 namespace gitstar
 {
     namespace robot
@@ -16,7 +18,21 @@ namespace gitstar
             for (const auto &shape : chain_->shapes())
             {
                 shapeObjects_.push_back(std::make_unique<fcl::CollisionObjectd>(shape.fcl->geometry()));
+                double radius = -1.0, halfLength = 0.0;
+                if (const auto *capsule = std::get_if<scene::Capsule>(&shape.geometry))
+                {
+                    radius = capsule->radius;
+                    halfLength = 0.5 * capsule->length;
+                }
+                else if (const auto *sphere = std::get_if<scene::Sphere>(&shape.geometry))
+                {
+                    radius = sphere->radius;
+                }
+                sweptRadius_.push_back(radius);
+                halfLength_.push_back(halfLength);
             }
+            segmentStart_.resize(shapeObjects_.size());
+            segmentEnd_.resize(shapeObjects_.size());
         }
 
         Eigen::AlignedBox3d ChainCollisionChecker::place(const double *q)
@@ -29,6 +45,9 @@ namespace gitstar
                 const Eigen::Isometry3d shapeToWorld = linkToWorld_[shapes[i].link] * shapes[i].origin;
                 shapeObjects_[i]->setTransform(shapeToWorld);
                 shapeBoxes_[i] = shapes[i].fcl->worldBox(shapeToWorld);
+                const Eigen::Vector3d axis = shapeToWorld.linear().col(2) * halfLength_[i];
+                segmentStart_[i] = shapeToWorld.translation() - axis;
+                segmentEnd_[i] = shapeToWorld.translation() + axis;
                 robotBox.extend(shapeBoxes_[i]);
             }
             return robotBox;
@@ -57,8 +76,15 @@ namespace gitstar
             {
                 for (const auto &[a, b] : chain_->selfCheckPairs())
                 {
-                    if (shapeBoxes_[a].intersects(shapeBoxes_[b]) &&
-                        scene::fclCollide(*shapeObjects_[a], *shapeObjects_[b], request_, result_))
+                    if (!shapeBoxes_[a].intersects(shapeBoxes_[b]))
+                    {
+                        continue;
+                    }
+                    const bool swept = sweptRadius_[a] >= 0.0 && sweptRadius_[b] >= 0.0;
+                    const bool hit = swept ? scene::capsulesIntersect(segmentStart_[a], segmentEnd_[a], sweptRadius_[a],
+                                                                      segmentStart_[b], segmentEnd_[b], sweptRadius_[b])
+                                           : scene::fclCollide(*shapeObjects_[a], *shapeObjects_[b], request_, result_);
+                    if (hit)
                     {
                         if (report != nullptr)
                         {

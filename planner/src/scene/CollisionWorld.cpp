@@ -1,6 +1,7 @@
 #include "gitstar/planner/scene/CollisionWorld.h"
 
 #include <limits>
+#include <type_traits>
 
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
@@ -24,6 +25,55 @@ namespace gitstar
             result.clear();
             return fcl::collide(&a, &b, request, result) > 0;
         }
+
+        namespace
+        {
+            /** FCL 0.7 has no distance for planes and half spaces (it returns -1). Use the distance from the
+                plane to the query's world box instead: exact for boxes, a lower bound for other shapes. */
+            double unboundedDistance(const FclGeometry &world, const FclGeometry::Entry &entry,
+                                     const fcl::CollisionObjectd &query)
+            {
+                const auto *geometry = query.collisionGeometry().get();
+                const Eigen::Isometry3d &tf = query.getTransform();
+                // The query's local AABB transformed to the world gives a box containing it.
+                const Eigen::Vector3d centre = tf * geometry->aabb_local.center();
+                const Eigen::Vector3d half = 0.5 * (geometry->aabb_local.max_ - geometry->aabb_local.min_);
+                const Eigen::Vector3d reach = tf.linear().cwiseAbs() * half;
+                const ShapeGeometry &source = world.sourceGeometry(entry);
+                const Eigen::Vector3d normal =
+                    entry.shapeToWorld.linear() *
+                    std::visit(
+                        [](const auto &g) -> Eigen::Vector3d
+                        {
+                            using T = std::decay_t<decltype(g)>;
+                            if constexpr (std::is_same_v<T, Plane> || std::is_same_v<T, Halfspace>)
+                            {
+                                return g.normal;
+                            }
+                            return Eigen::Vector3d::UnitZ();
+                        },
+                        source);
+                double offset = 0.0;
+                bool solid = true;
+                if (const auto *p = std::get_if<Plane>(&source))
+                {
+                    offset = p->offset;
+                    solid = false;
+                }
+                else if (const auto *h = std::get_if<Halfspace>(&source))
+                {
+                    offset = h->offset;
+                }
+                offset += normal.dot(entry.shapeToWorld.translation());
+                const double centreHeight = normal.dot(centre) - offset;
+                const double spread = normal.cwiseAbs().dot(reach);
+                if (solid)
+                {
+                    return std::max(0.0, centreHeight - spread);
+                }
+                return std::max(0.0, std::abs(centreHeight) - spread);
+            }
+        }  // namespace
 
         CollisionWorld::CollisionWorld(FclGeometryPtr geometry)
             : geometry_(std::move(geometry)), request_(booleanCollisionRequest())
@@ -90,10 +140,19 @@ namespace gitstar
         double CollisionWorld::distance(const fcl::CollisionObjectd &query)
         {
             double best = std::numeric_limits<double>::infinity();
-            for (const auto &object : objects_)
+            const auto &entries = geometry_->entries();
+            for (std::size_t i = 0; i < objects_.size(); ++i)
             {
-                distanceResult_.clear();
-                const double d = fcl::distance(&query, object.get(), distanceRequest_, distanceResult_);
+                double d = 0.0;
+                if (entries[i].shape.isUnbounded())
+                {
+                    d = unboundedDistance(*geometry_, entries[i], query);
+                }
+                else
+                {
+                    distanceResult_.clear();
+                    d = fcl::distance(&query, objects_[i].get(), distanceRequest_, distanceResult_);
+                }
                 best = std::min(best, std::max(0.0, d));
                 if (best == 0.0)
                 {

@@ -30,7 +30,7 @@ namespace gitstar
                         FclShape fclShape(shape.geometry);
                         const Eigen::Isometry3d shapeToWorld = objectToWorld * shape.pose.toIsometry();
                         const Eigen::AlignedBox3d box = fclShape.worldBox(shapeToWorld);
-                        entries_.push_back(Entry{std::move(fclShape), shapeToWorld, box, i});
+                        entries_.push_back(Entry{std::move(fclShape), shapeToWorld, box, i, s});
                     }
                     catch (const std::invalid_argument &error)
                     {

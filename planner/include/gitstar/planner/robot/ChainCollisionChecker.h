@@ -28,7 +28,9 @@ namespace gitstar
 
             A check runs forward kinematics, bounds every link shape and the whole robot with boxes, keeps only
             scene shapes whose boxes meet the robot's box, and runs FCL's boolean narrow phase only on pairs
-            whose boxes overlap: environment pairs first, then self pairs not in the allowed-collision matrix. */
+            whose boxes overlap: environment pairs first, then self pairs not in the allowed-collision matrix.
+            Self pairs of two capsules or spheres are decided exactly by a segment-distance test instead of FCL's
+            GJK, which is several times slower for them. */
         class ChainCollisionChecker
         {
         public:
@@ -66,6 +68,10 @@ namespace gitstar
             std::vector<Eigen::Isometry3d> linkToWorld_;
             std::vector<std::unique_ptr<fcl::CollisionObjectd>> shapeObjects_;
             std::vector<Eigen::AlignedBox3d> shapeBoxes_;
+            /** Per shape: radius of the capsule or sphere (negative for other shapes), half segment length, and
+                the world segment end points of the last placement. */
+            std::vector<double> sweptRadius_, halfLength_;
+            std::vector<Eigen::Vector3d> segmentStart_, segmentEnd_;
             fcl::CollisionRequestd request_;
             fcl::CollisionResultd result_;
         };

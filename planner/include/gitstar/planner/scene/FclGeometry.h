@@ -28,7 +28,15 @@ namespace gitstar
                 Eigen::AlignedBox3d worldBox;
                 /** Index into scene()->objects(). */
                 std::size_t objectIndex;
+                /** Index into that object's shapes. */
+                std::size_t shapeIndex;
             };
+
+            /** The scene shape an entry was built from. */
+            const ShapeGeometry &sourceGeometry(const Entry &entry) const
+            {
+                return scene_->objects()[entry.objectIndex].shapes[entry.shapeIndex].geometry;
+            }
 
             /** Builds all geometry. Throws std::invalid_argument naming the object whose shape FCL rejects. */
             static FclGeometryPtr build(const ScenePtr &scene);
