@@ -122,6 +122,40 @@ TEST(EitstarBisectionSchedule, LevelsNestAsPrefixes)
     EXPECT_EQ(next, all[7]);
 }
 
+TEST(EitstarBisectionSchedule, SkipResumesExactlyAnywhere)
+{
+    for (std::uint32_t segments : {2u, 5u, 64u, 100u, 1023u, 1025u})
+    {
+        const auto all = positions(segments, 1u << 20);
+        for (std::uint32_t skipped = 0u; skipped <= all.size(); ++skipped)
+        {
+            BisectionSchedule schedule;
+            schedule.reset(segments);
+            schedule.skip(skipped);
+            std::vector<std::uint32_t> rest;
+            std::uint32_t position = 0u;
+            while (schedule.next(position))
+            {
+                rest.push_back(position);
+            }
+            ASSERT_EQ(rest, std::vector<std::uint32_t>(all.begin() + skipped, all.end()))
+                << segments << " skip " << skipped;
+        }
+    }
+}
+
+TEST(EitstarBisectionSchedule, HugeEdgesNeedNoMemoryOrTimeToResume)
+{
+    // Four billion segments: a FIFO of intervals would need gigabytes; skipping must not walk the prefix.
+    BisectionSchedule schedule;
+    schedule.reset(4000000000u);
+    schedule.skip(3000000000u);
+    std::uint32_t position = 0u;
+    ASSERT_TRUE(schedule.next(position));
+    EXPECT_GE(position, 1u);
+    EXPECT_LT(position, 4000000000u);
+}
+
 TEST(EitstarSparseChecker, CapsChecksAtFullResolution)
 {
     Line line(2.0, 3.0);  // never invalid
