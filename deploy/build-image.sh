@@ -134,10 +134,9 @@ context="$(mktemp -d "${TMPDIR:-/tmp}/gitstar-image-context.XXXXXX")"
 trap 'rm -rf "$context"' EXIT
 mkdir -p "$context/src" "$context/bin" "$context/lib"
 if [ "$binaries" = source ]; then
-  (cd "$repo" && git ls-files -z --cached --others --exclude-standard | xargs -0 tar -cf - --no-recursion) \
+  # Tracked files only (as in a fresh clone), with their working-tree content.
+  (cd "$repo" && git ls-files -z --cached | tar --null --no-recursion --ignore-failed-read -T - -cf -) \
     | tar -C "$context/src" -xf -
-  # A build tree that happens to be untracked (build-*/) must not be copied along.
-  find "$context/src" -maxdepth 1 -name 'build*' -type d -exec rm -rf {} +
 else
   for f in gitstar-server gitstar; do
     [ -x "$bin_dir/$f" ] || { echo "build-image.sh: $bin_dir/$f missing; build it first" >&2; exit 1; }
