@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include <ompl/util/Console.h>
 #include <CLI/CLI.hpp>
 
 #include "gitstar/planner/rgp/Checkpoint.h"
@@ -63,6 +64,7 @@ int main(int argc, char **argv)
     double budgetHours = 0.0;
     double budgetScale = 1.0;
     bool noSimplify = false;
+    bool verbose = false;
 
     app.add_option("--out", out, "Output directory")->required();
     auto *population =
@@ -92,7 +94,10 @@ int main(int argc, char **argv)
     app.add_option("--baseline", options.fitness.baselinePlanner, "Baseline planner (PlannerFactory name)");
     app.add_option("--candidate", options.fitness.candidatePlanner, "Planner that takes the candidate heuristics");
     app.add_flag("--no-simplify", noSimplify, "Do not simplify offspring before evaluation");
+    app.add_flag("--verbose", verbose, "Show OMPL's informational output");
     CLI11_PARSE(app, argc, argv);
+    // Thousands of runs would otherwise bury the progress lines under OMPL's per-run messages.
+    ompl::msg::setLogLevel(verbose ? ompl::msg::LOG_DEBUG : ompl::msg::LOG_ERROR);
     options.initialisation.maxDepth = options.variation.maxDepth;
     options.simplifyOffspring = !noSimplify;
     options.wallClockBudget = budgetHours * 3600.0;

@@ -59,7 +59,9 @@ namespace gitstar
             {
                 return job.planner;
             }
-            return job.planner + ":" + job.heuristic;
+            // GIT* reads a bare word such as "h_t" as a built-in name or a file; parentheses make it text.
+            const bool bareWord = job.heuristic.find_first_of("()+-*/,") == std::string::npos;
+            return job.planner + ":" + (bareWord ? "(" + job.heuristic + ")" : job.heuristic);
         }
 
         std::vector<EvaluationOutcome> LocalEvaluator::evaluate(const std::vector<EvaluationJob> &jobs)
