@@ -2,12 +2,15 @@
 # Builds the gitstar-server container image from deploy/Containerfile, with podman (default) or Docker.
 #
 #   deploy/build-image.sh [--binaries source|host] [--bin-dir DIR] [--tag NAME] [--engine podman|docker]
-#                         [--save FILE] [--no-install]
+#                         [--save FILE] [--no-install] [--worktree]
 #   deploy/build-image.sh --print-runtime-packages [--bin-dir DIR]
 #
 # --binaries host copies gitstar-server, gitstar (and gitstar-train when built) and the project's shared
 # libraries from --bin-dir (default build/bin; the libraries from its sibling lib/) instead of compiling inside
 # the image. Use it only with binaries built on Debian 12, which is what the runtime stage is.
+#
+# --binaries source compiles the committed tree (HEAD); --worktree compiles the working tree instead, with
+# uncommitted and untracked (not ignored) files.
 #
 # Under podman there is no registry to pull from, so the base image is made here: debootstrap a minimal
 # bookworm, tar it (without apt caches, docs, man pages and locales) and `podman import` it. The tarball is
@@ -26,12 +29,13 @@ tag=localhost/gitstar-server:latest
 engine="${GITSTAR_CONTAINER_ENGINE:-}"
 save_to=""
 install_tools=1
+worktree=0
 print_packages=0
 base_image=localhost/gitstar-base:bookworm
 cache_dir="${GITSTAR_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/gitstar}"
 
 usage() {
-  sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'
+  sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'
   exit "${1:-0}"
 }
 
@@ -43,6 +47,7 @@ while [ $# -gt 0 ]; do
     --engine) engine="$2"; shift 2 ;;
     --save) save_to="$2"; shift 2 ;;
     --no-install) install_tools=0; shift ;;
+    --worktree) worktree=1; shift ;;
     --print-runtime-packages) print_packages=1; shift ;;
     -h | --help) usage 0 ;;
     *) echo "build-image.sh: unknown argument $1" >&2; usage 2 ;;
@@ -134,9 +139,14 @@ context="$(mktemp -d "${TMPDIR:-/tmp}/gitstar-image-context.XXXXXX")"
 trap 'rm -rf "$context"' EXIT
 mkdir -p "$context/src" "$context/bin" "$context/lib"
 if [ "$binaries" = source ]; then
-  # Tracked files only (as in a fresh clone), with their working-tree content.
-  (cd "$repo" && git ls-files -z --cached | tar --null --no-recursion --ignore-failed-read -T - -cf -) \
-    | tar -C "$context/src" -xf -
+  if [ "$worktree" -eq 1 ]; then
+    # The working tree as it is: tracked and untracked files that .gitignore does not exclude.
+    (cd "$repo" && git ls-files -z --cached --others --exclude-standard |
+      tar --null --no-recursion --ignore-failed-read -T - -cf -) | tar -C "$context/src" -xf -
+  else
+    # The committed tree, exactly what a fresh clone builds.
+    git -C "$repo" archive --format=tar HEAD | tar -C "$context/src" -xf -
+  fi
 else
   for f in gitstar-server gitstar; do
     [ -x "$bin_dir/$f" ] || { echo "build-image.sh: $bin_dir/$f missing; build it first" >&2; exit 1; }
