@@ -20,6 +20,7 @@ namespace gitstar
             of small POD instructions with one switch, on a stack array of fixed size: no allocation, no virtual
             call, no recursion. Leaf operands are fused into the instruction that consumes them, which roughly
             halves the instruction count of typical GP trees, and the top of the stack is kept in a register.
+            The built-in heuristics skip the interpreter altogether and run a native kernel (NativeKernels.h).
 
             A Program is immutable after compile() and evaluate() is const and reentrant, so one Program can be
             shared by threads. Its results equal Expression::evaluate() bit for bit. */
@@ -68,7 +69,8 @@ namespace gitstar
             /** Deepest stack the program uses. */
             std::size_t stackDepth() const { return stackDepth_; }
 
-            /** One line per instruction, for debugging, e.g. "push_terminal g_t". */
+            /** One line per instruction, for debugging, e.g. "sub g_t 3.141592653589793" or "mul below top".
+                Native programs still list the instructions they would otherwise interpret. */
             std::string disassemble() const;
 
         private:
