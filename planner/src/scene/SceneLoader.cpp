@@ -449,6 +449,17 @@ namespace gitstar
 
             std::string readFile(const std::string &path, const Where &where)
             {
+                // Only regular files of sane size: a path like /dev/zero must not hang the loader.
+                std::error_code error;
+                if (!std::filesystem::is_regular_file(path, error))
+                {
+                    where.fail("file '" + path + "' not found");
+                }
+                const auto size = std::filesystem::file_size(path, error);
+                if (error || size > (64u << 20))
+                {
+                    where.fail("file '" + path + "' is unreadable or larger than 64 MB");
+                }
                 std::ifstream in(path, std::ios::binary);
                 if (!in)
                 {
