@@ -88,7 +88,8 @@ if [ "$print_packages" -eq 1 ]; then
 fi
 
 if [ -z "$engine" ]; then
-  if command -v podman >/dev/null 2>&1 || ! command -v docker >/dev/null 2>&1; then engine=podman; else engine=docker; fi
+  engine=podman
+  if ! command -v podman >/dev/null 2>&1 && command -v docker >/dev/null 2>&1; then engine=docker; fi
 fi
 
 if [ "$engine" = podman ] && [ "$install_tools" -eq 1 ]; then

@@ -99,7 +99,8 @@ done
 [ "$health" = SERVING ] || fail "health answered '$health'"
 step "gitstar health: $health"
 # Without systemd, podman cannot schedule health checks (it logs that), but runs one on request.
-podman healthcheck run "$container" >/dev/null 2>>"$work/podman.log" || fail "the image's HEALTHCHECK (gitstar health inside) failed"
+podman healthcheck run "$container" >/dev/null 2>>"$work/podman.log" ||
+  fail "the image's HEALTHCHECK (gitstar health inside) failed"
 step "image HEALTHCHECK passed"
 
 # 2. a plan streams improvements, then FINAL. An anytime planner, because a one-shot planner such as RRT-Connect
@@ -121,7 +122,9 @@ assert kinds and kinds[-1] == "FINAL" and kinds.count("FINAL") == 1, kinds
 assert improved, "no IMPROVED update before FINAL"
 costs = [u["cost"] for u in improved]
 assert all(b <= a + 1e-9 for a, b in zip(costs, costs[1:])), f"costs rise: {costs}"
-print(f"  {updates[-1]['planner']}: {len(improved)} improvements, costs {costs[0]:.4f} -> {costs[-1]:.4f}, final {updates[-1]['code']}")
+final = updates[-1]
+print(f"  {final['planner']}: {len(improved)} improvements, costs {costs[0]:.4f} -> {costs[-1]:.4f}, "
+      f"final {final['code']}")
 EOF
 step "plan streamed through the container"
 
@@ -153,11 +156,22 @@ print(f"  the running plan finished during the drain: {final['code']} after {fin
 CHECK
 exit_code="$(podman inspect --format '{{.State.ExitCode}}' "$container")"
 [ "$exit_code" = 0 ] || fail "container exit code $exit_code after SIGTERM"
-python3 -c "import sys; sys.exit(0 if $stop_seconds < $grace_period else 1)" ||
-  fail "stopping took $stop_seconds s, beyond the grace period $grace_period s"
+# Exit code 0 already rules out podman's SIGKILL after its timeout; the server's own log times the drain.
 podman logs "$container" >"$work/server.log" 2>&1
-grep -q ' info drain ' "$work/server.log" || fail "the server did not log its drain"
-step "SIGTERM: drained and stopped with exit code 0 in $stop_seconds s (grace period $grace_period s)"
+drain_seconds="$(python3 - "$work/server.log" <<'CHECK'
+import datetime, sys
+def stamp(line):
+    return datetime.datetime.strptime(line.split()[0], "%Y-%m-%dT%H:%M:%S.%f")
+lines = open(sys.argv[1]).read().splitlines()
+drain = [stamp(l) for l in lines if " info drain " in l]
+stopped = [stamp(l) for l in lines if l.endswith(" info stopped")]
+print(f"{(stopped[-1] - drain[0]).total_seconds():.1f}" if drain and stopped else "none")
+CHECK
+)"
+[ "$drain_seconds" != none ] || fail "the server did not log its drain and stop"
+python3 -c "import sys; sys.exit(0 if $drain_seconds < $grace_period else 1)" ||
+  fail "the drain took $drain_seconds s, beyond the grace period $grace_period s"
+step "SIGTERM: drained in $drain_seconds s (grace period $grace_period s), exit code 0, podman stop took $stop_seconds s"
 
 # 5. the OCI archive artifact
 archive="$artifact_dir/gitstar-server-image.oci.tar"

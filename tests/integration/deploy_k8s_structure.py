@@ -236,6 +236,14 @@ def check_fleet(failures, overlay, docs, flags, metrics, defaults):
             failures.check(volume["configMap"]["name"] in config_maps, where,
                            f"volume {volume['name']} names a ConfigMap that is not rendered: "
                            f"{volume['configMap']['name']}")
+    # A mount point inside a read-only ConfigMap volume cannot be created, so such mounts never nest.
+    for outer in mounts.values():
+        if "configMap" in volumes.get(outer["name"], {}):
+            for inner in mounts.values():
+                nested = inner["mountPath"].startswith(outer["mountPath"].rstrip("/") + "/")
+                failures.check(inner is outer or not nested,
+                               where, f"{inner['mountPath']} is mounted inside the ConfigMap volume at "
+                               f"{outer['mountPath']}")
     if failures.check("config" in given, where, "--config must name the server config from the ConfigMap"):
         directory, file_name = os.path.split(given["config"])
         mount = mounts.get(directory)
@@ -456,6 +464,8 @@ def self_test(rendered, compose, prometheus, flags, metrics, defaults):
         "no pdb": lambda r, c: r["production"].remove(by_kind(r["production"], "PodDisruptionBudget")[0]),
         "job not indexed": lambda r, c: by_kind(r["training"], "Job")[0]["spec"].pop("completionMode"),
         "compose bridge network": lambda r, c: c["services"]["gitstar-server"].pop("network_mode"),
+        "nested config mount": lambda r, c: server_of(r["dev"])["volumeMounts"][1].update(
+            mountPath="/etc/gitstar/scenes"),
     }
     problems = []
     for name, mutate in mutations.items():

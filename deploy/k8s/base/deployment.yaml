@@ -122,7 +122,7 @@ spec:
               mountPath: /etc/gitstar
               readOnly: true
             - name: scenes
-              mountPath: /etc/gitstar/scenes
+              mountPath: /etc/gitstar-scenes
               readOnly: true
             - name: tmp
               mountPath: /tmp

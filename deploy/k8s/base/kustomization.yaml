@@ -1,4 +1,5 @@
-# gitstar-server on Kubernetes: the base every overlay builds on. Render with `kubectl kustomize deploy/k8s/overlays/<name>`.
+# gitstar-server on Kubernetes: the base every overlay builds on.
+# Render with `kubectl kustomize deploy/k8s/overlays/<name>`.
 # Written for kustomize v2.0.3 (kubectl 1.20, Debian 12) as well as current kustomize.
 commonLabels:
   app.kubernetes.io/part-of: gitstar
