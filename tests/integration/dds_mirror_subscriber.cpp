@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 #include <thread>
@@ -41,6 +42,7 @@ namespace
     {
     public:
         ChildProcess(const std::vector<std::string> &args, const std::string &stdoutPath)
+            : stderrPath_(stdoutPath + ".err")
         {
             std::vector<char *> argv;
             for (const std::string &arg : args)
@@ -51,6 +53,8 @@ namespace
             posix_spawn_file_actions_t actions;
             posix_spawn_file_actions_init(&actions);
             posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdoutPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                             0644);
+            posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, stderrPath_.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
                                              0644);
             const int rc = posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
             posix_spawn_file_actions_destroy(&actions);
@@ -67,6 +71,24 @@ namespace
                 kill(pid_, SIGKILL);
                 waitpid(pid_, nullptr, 0);
             }
+            std::remove(stderrPath_.c_str());
+        }
+
+        /** True once the child has said on stderr that its reader matched a writer (see runDdsEcho). */
+        bool waitUntilMatched(std::chrono::seconds timeout) const
+        {
+            const auto deadline = std::chrono::steady_clock::now() + timeout;
+            while (std::chrono::steady_clock::now() < deadline)
+            {
+                std::ifstream in(stderrPath_);
+                const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+                if (text.find("dds-echo: matched") != std::string::npos)
+                {
+                    return true;
+                }
+                std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            }
+            return false;
         }
 
         bool started() const { return pid_ > 0; }
@@ -89,6 +111,7 @@ namespace
         }
 
     private:
+        std::string stderrPath_;
         pid_t pid_{-1};
         bool exited_{false};
     };
@@ -173,6 +196,7 @@ TEST(DdsMirrorSubscriber, EveryUpdateArrivesInOrderWithTheSameCostsAndWaypoints)
     ChildProcess echo(echoArgs(options, options.planUpdatesTopic, improvements + 1), out);
     ASSERT_TRUE(echo.started()) << echoBinary();
     ASSERT_TRUE(mirror.waitForSubscribers(MirrorTopic::PlanUpdates, 1, std::chrono::seconds(60)));
+    ASSERT_TRUE(echo.waitUntilMatched(std::chrono::seconds(60)));
 
     std::mt19937 rng(42);
     std::vector<UpdateRecord> sent;
@@ -222,6 +246,7 @@ TEST(DdsMirrorSubscriber, RosTypedReaderReceivesATrajectoryWithinTheLimits)
     ChildProcess echo(echoArgs(options, options.trajectoryTopic, 1), out);
     ASSERT_TRUE(echo.started());
     ASSERT_TRUE(mirror.waitForSubscribers(MirrorTopic::JointTrajectory, 1, std::chrono::seconds(60)));
+    ASSERT_TRUE(echo.waitUntilMatched(std::chrono::seconds(60)));
 
     std::mt19937 rng(7);
     UpdateRecord final;

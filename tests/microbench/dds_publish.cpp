@@ -148,6 +148,8 @@ static void BM_PublishUpdateRemoteSubscriber(benchmark::State &state)
         state.SkipWithError("subscriber did not match");
         return;
     }
+    // Let the subscriber's side of the match complete too (it announces it on stderr).
+    std::this_thread::sleep_for(std::chrono::seconds(1));
     UpdateRecord update = makeUpdate(static_cast<std::size_t>(state.range(0)));
     for (auto _ : state)
     {
@@ -210,6 +212,7 @@ static void BM_LoopbackLatency(benchmark::State &state)
             state.SkipWithError("subscriber did not match");
             return;
         }
+        std::this_thread::sleep_for(std::chrono::seconds(1));
         UpdateRecord update = makeUpdate(100);
         for (auto _ : state)
         {

@@ -147,8 +147,17 @@ namespace gitstar
                     Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                        std::chrono::duration<double>(bounded ? options.timeoutSeconds : 0.0));
                 std::uint64_t received = 0;
+                bool matchAnnounced = false;
                 while (true)
                 {
+                    // A VOLATILE reader only gets what is written after it has matched the writer, so publishers
+                    // (tests, scripts) wait for this line before writing.
+                    if (!matchAnnounced && reader.matchedWriters() > 0)
+                    {
+                        std::cerr << "dds-echo: matched " << reader.matchedWriters() << " writer(s) on "
+                                  << options.topic << std::endl;
+                        matchAnnounced = true;
+                    }
                     if (options.stop != nullptr && options.stop->load())
                     {
                         return 0;

@@ -33,7 +33,9 @@ namespace gitstar
             controller would: plan updates RELIABLE VOLATILE (deep history), status RELIABLE TRANSIENT_LOCAL
             KEEP_LAST 1 (so the latest state of each plan arrives even when the echo starts late), trajectories
             RELIABLE VOLATILE KEEP_LAST 1 with the ROS 2 type name. Returns 0 when count samples arrived or it
-            was stopped, 2 on timeout, 1 when DDS fails (the reason goes to std::cerr). */
+            was stopped, 2 on timeout, 1 when DDS fails (the reason goes to std::cerr). Once a writer has
+            matched, it says so on std::cerr ("dds-echo: matched 1 writer(s) on <topic>"): a VOLATILE reader
+            receives only what is written after that. */
         int runDdsEcho(const EchoOptions &options, std::ostream &out);
     }  // namespace dds
 }  // namespace gitstar
