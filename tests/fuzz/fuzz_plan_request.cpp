@@ -6,7 +6,16 @@
 #include <string>
 #include <vector>
 
+#include <google/protobuf/stubs/logging.h>
+
 #include "gitstar/server/Validation.h"
+
+extern "C" int LLVMFuzzerInitialize(int *, char ***)
+{
+    // Invalid UTF-8 in string fields is logged by protobuf at every parse; that is noise, not a finding.
+    google::protobuf::SetLogHandler(nullptr);
+    return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
