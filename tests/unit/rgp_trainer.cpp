@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <set>
 
 #include <unistd.h>
 
@@ -142,6 +143,27 @@ namespace
         EXPECT_EQ(result.references[0].heuristic, h::builtinHeuristicText("eit").value());
         ASSERT_TRUE(result.validation.has_value());
         EXPECT_FALSE(std::isnan(seen.back().validationMin));
+    }
+
+    TEST(RgpTrainer, OffspringAreKeptDistinct)
+    {
+        auto distinctInLastGeneration = [](std::size_t attempts)
+        {
+            TrainerOptions options = smallOptions(6u);
+            options.uniqueOffspringAttempts = attempts;
+            FakeEvaluator evaluator;
+            Trainer trainer(options, smallSet(), evaluator);
+            trainer.run();
+            std::set<std::string> texts;
+            for (const Individual &individual : trainer.state().population)
+            {
+                texts.insert(individual.heuristic.toString());
+            }
+            return texts.size();
+        };
+        // With retries nearly every slot holds a different heuristic; without them copies of the best spread.
+        EXPECT_GE(distinctInLastGeneration(10u), 15u);
+        EXPECT_LT(distinctInLastGeneration(1u), distinctInLastGeneration(10u));
     }
 
     TEST(RgpTrainer, ResumeEqualsAnUninterruptedRun)

@@ -278,6 +278,7 @@ namespace gitstar
                 {"mutation_probability", options.mutationProbability},
                 {"elite_count", options.eliteCount},
                 {"simplify_offspring", options.simplifyOffspring},
+                {"unique_offspring_attempts", options.uniqueOffspringAttempts},
                 {"seed_heuristics", options.seedHeuristics},
                 {"runs", options.runs},
                 {"early_runs", options.earlyRuns},
@@ -317,6 +318,7 @@ namespace gitstar
             options.mutationProbability = in.at("mutation_probability").get<double>();
             options.eliteCount = in.at("elite_count").get<std::size_t>();
             options.simplifyOffspring = in.at("simplify_offspring").get<bool>();
+            options.uniqueOffspringAttempts = in.at("unique_offspring_attempts").get<std::size_t>();
             options.seedHeuristics = in.at("seed_heuristics").get<std::vector<std::string>>();
             options.runs = in.at("runs").get<std::size_t>();
             options.earlyRuns = in.at("early_runs").get<std::size_t>();

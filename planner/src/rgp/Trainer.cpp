@@ -145,34 +145,50 @@ namespace gitstar
         std::vector<Individual> Trainer::breed(const std::vector<Individual> &parents)
         {
             std::vector<Individual> next;
+            std::set<std::string> present;
             for (const std::size_t index : bestDistinct(parents, std::min(options_.eliteCount, options_.population)))
             {
                 next.push_back({parents[index].heuristic, "elite", std::nullopt});
+                present.insert(parents[index].heuristic.toString());
             }
             const std::vector<double> fitness = fitnessOf(parents);
+            const std::size_t attempts = std::max<std::size_t>(options_.uniqueOffspringAttempts, 1u);
             while (next.size() < options_.population)
             {
-                const Individual &first = parents[tournamentSelect(fitness, options_.tournamentSize, random_)];
-                const Individual &second = parents[tournamentSelect(fitness, options_.tournamentSize, random_)];
-                h::Heuristic child = first.heuristic;
-                std::string origin = "copy";
-                if (random_.chance(options_.crossoverProbability))
+                for (std::size_t attempt = 1u;; ++attempt)
                 {
-                    child = subtreeCrossover(first.heuristic, second.heuristic, options_.variation, random_);
-                    origin = "crossover";
+                    Individual child = offspring(parents, fitness);
+                    if (present.insert(child.heuristic.toString()).second || attempt >= attempts)
+                    {
+                        next.push_back(std::move(child));
+                        break;
+                    }
                 }
-                if (random_.chance(options_.mutationProbability))
-                {
-                    child = pointMutation(child, primitives_, options_.variation, random_);
-                    origin = origin == "copy" ? "mutation" : "crossover+mutation";
-                }
-                if (options_.simplifyOffspring)
-                {
-                    child = child.simplified();
-                }
-                next.push_back({std::move(child), origin, std::nullopt});
             }
             return next;
+        }
+
+        Individual Trainer::offspring(const std::vector<Individual> &parents, const std::vector<double> &fitness)
+        {
+            const Individual &first = parents[tournamentSelect(fitness, options_.tournamentSize, random_)];
+            const Individual &second = parents[tournamentSelect(fitness, options_.tournamentSize, random_)];
+            h::Heuristic child = first.heuristic;
+            std::string origin = "copy";
+            if (random_.chance(options_.crossoverProbability))
+            {
+                child = subtreeCrossover(first.heuristic, second.heuristic, options_.variation, random_);
+                origin = "crossover";
+            }
+            if (random_.chance(options_.mutationProbability))
+            {
+                child = pointMutation(child, primitives_, options_.variation, random_);
+                origin = origin == "copy" ? "mutation" : "crossover+mutation";
+            }
+            if (options_.simplifyOffspring)
+            {
+                child = child.simplified();
+            }
+            return {std::move(child), origin, std::nullopt};
         }
 
         void Trainer::evaluateGeneration(std::size_t generation)

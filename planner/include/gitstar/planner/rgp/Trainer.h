@@ -38,6 +38,11 @@ namespace gitstar
             std::size_t eliteCount{1u};
             /** Simplify offspring (constant folding, x - x -> 0, ...) before they are evaluated. */
             bool simplifyOffspring{true};
+            /** Offspring that duplicate a member already in the new population are bred again, up to this many
+                times, before a duplicate is accepted: without it a population collapses onto copies of one
+                small heuristic within a few generations (a duplicate costs nothing thanks to the cache, but
+                occupies a slot that could explore). 1 accepts every child. */
+            std::size_t uniqueOffspringAttempts{10u};
             /** Built-in heuristics placed in the first generation ("eit", "paper"). */
             std::vector<std::string> seedHeuristics{"eit", "paper"};
 
@@ -169,6 +174,10 @@ namespace gitstar
 
             /** The next population: elites, then offspring of tournament-selected parents. */
             std::vector<Individual> breed(const std::vector<Individual> &parents);
+
+            /** One child of two tournament-selected parents: crossover with p_c, mutation with p_m, then the
+                optional simplification. */
+            Individual offspring(const std::vector<Individual> &parents, const std::vector<double> &fitness);
 
             /** Evaluates, validates, logs and reports generation `generation` of state_.population. */
             void evaluateGeneration(std::size_t generation);
