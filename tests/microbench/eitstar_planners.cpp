@@ -2,12 +2,14 @@
 // suite's definition, 5e-6 resolution). Each benchmark iteration is one full planning run from planner
 // construction; counters report medians over the runs:
 //   bench_eitstar_planners --benchmark_repetitions=1 --benchmark_filter=DW
-// t_init is observed from outside the planner (the termination condition polls the problem definition),
-// and includes construction and setup, as PDT counts it.
+// t_init is observed from outside the planner (the termination condition polls the problem definition, and the
+// intermediate-solution callback), and includes construction and setup, as PDT counts it. Budgets and times are
+// the planning thread's CPU time, so that the figures stay meaningful on a loaded machine.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <chrono>
+#include <cmath>
+#include <ctime>
 #include <limits>
 #include <vector>
 
@@ -41,6 +43,14 @@ namespace
         return nullptr;
     }
 
+    /** This thread's CPU time in seconds. */
+    double cpuNow()
+    {
+        timespec now{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+        return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+    }
+
     double median(std::vector<double> values)
     {
         if (values.empty())
@@ -65,20 +75,31 @@ namespace
             auto setup = gitstar::eitstar_test::makeSetup(gitstar::eitstar_test::dividingWalls(dimension), 5e-6);
             const auto pdef = setup->getProblemDefinition();
             const auto objective = pdef->getOptimizationObjective();
-            const auto start = std::chrono::steady_clock::now();
-            const auto deadline = start + std::chrono::duration<double>(budget);
+            const double start = cpuNow();
+            const double deadline = start + budget;
             double initialTime = std::numeric_limits<double>::infinity();
             double initialCost = std::numeric_limits<double>::infinity();
             const ompl::base::PlannerTerminationCondition ptc(
                 [&]
                 {
-                    const auto now = std::chrono::steady_clock::now();
+                    const double now = cpuNow();
                     if (std::isinf(initialTime) && pdef->hasExactSolution())
                     {
-                        initialTime = std::chrono::duration<double>(now - start).count();
+                        initialTime = now - start;
                         initialCost = pdef->getSolutionPath()->cost(objective).value();
                     }
                     return now >= deadline;
+                });
+            // Planners that do not register intermediate solutions with the problem may still report them here.
+            pdef->setIntermediateSolutionCallback(
+                [&](const ompl::base::Planner *, const std::vector<const ompl::base::State *> &,
+                    const ompl::base::Cost cost)
+                {
+                    if (std::isinf(initialTime))
+                    {
+                        initialTime = cpuNow() - start;
+                        initialCost = cost.value();
+                    }
                 });
             auto planner = makePlanner(kind, setup->getSpaceInformation());
             setup->setPlanner(planner);
@@ -86,7 +107,7 @@ namespace
             setup->solve(ptc);
             if (std::isinf(initialTime) && pdef->hasExactSolution())
             {
-                initialTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                initialTime = cpuNow() - start;
                 initialCost = pdef->getSolutionPath()->cost(objective).value();
             }
             initialTimes.push_back(initialTime);
