@@ -1,5 +1,7 @@
 #include "gitstar/planner/robot/ChainCollisionChecker.h"
 
+#include <limits>
+
 #include "gitstar/planner/scene/SegmentDistance.h"
 
 namespace gitstar

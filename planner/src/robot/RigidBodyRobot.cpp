@@ -1,6 +1,7 @@
 #include "gitstar/planner/robot/RigidBodyRobot.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <ompl/base/SpaceInformation.h>

@@ -1,6 +1,7 @@
 #include "gitstar/planner/scene/Shape.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace gitstar
