@@ -184,8 +184,12 @@ namespace gitstar
             {
             public:
                 UpdateStream(const PlanSessionPtr &session, const std::vector<std::string> &jointNames,
-                             const std::string &plannerId)
-                    : session_(session), job_(session->job()), jointNames_(jointNames), plannerId_(plannerId)
+                             const std::string &plannerId, const PlanRunner::UpdateObserver &observer)
+                    : session_(session),
+                      job_(session->job()),
+                      jointNames_(jointNames),
+                      plannerId_(plannerId),
+                      observer_(observer)
                 {
                     minInterval_ = std::chrono::duration_cast<SteadyClock::duration>(
                         std::chrono::duration<double>(job_.request.min_update_interval()));
@@ -227,9 +231,9 @@ namespace gitstar
                     held_ = false;
                     sentAny_ = true;
                     lastSent_ = now;
-                    session_->publish(makeUpdate(v1::IMPROVED, v1::RESULT_CODE_UNSPECIFIED, bestCost_, best_,
-                                                 bestFoundAt_, bestFoundUnixNanos_, -1, ""),
-                                      false);
+                    send(makeUpdate(v1::IMPROVED, v1::RESULT_CODE_UNSPECIFIED, bestCost_, best_, bestFoundAt_,
+                                    bestFoundUnixNanos_, -1, ""),
+                         false);
                     ++improvedSent_;
                 }
 
@@ -237,8 +241,7 @@ namespace gitstar
                                const std::string &message)
                 {
                     const auto now = SteadyClock::now();
-                    session_->publish(makeUpdate(v1::FINAL, code, cost, path, now, unixNanos(), reachedGoal, message),
-                                      true);
+                    send(makeUpdate(v1::FINAL, code, cost, path, now, unixNanos(), reachedGoal, message), true);
                 }
 
                 double bestCost() const { return bestCost_; }
@@ -247,6 +250,19 @@ namespace gitstar
                 std::size_t improvedSent() const { return improvedSent_; }
 
             private:
+                void send(v1::PlanUpdate update, bool isFinal)
+                {
+                    if (observer_)
+                    {
+                        session_->publish(update, isFinal);
+                        observer_(job_, update);
+                    }
+                    else
+                    {
+                        session_->publish(std::move(update), isFinal);
+                    }
+                }
+
                 v1::PlanUpdate makeUpdate(v1::UpdateKind kind, v1::ResultCode code, double cost, const Waypoints &path,
                                           SteadyClock::time_point foundAt, std::int64_t foundUnixNanos, int reachedGoal,
                                           const std::string &message)
@@ -287,6 +303,7 @@ namespace gitstar
                 const PlanJob &job_;
                 const std::vector<std::string> &jointNames_;
                 std::string plannerId_;
+                const PlanRunner::UpdateObserver &observer_;
                 std::function<v1::PlanStatistics()> statistics_;
                 SteadyClock::duration minInterval_{};
                 double bestCost_{std::numeric_limits<double>::infinity()};
@@ -335,8 +352,8 @@ namespace gitstar
             }
         }  // namespace
 
-        PlanRunner::PlanRunner(unsigned int workerIndex, Metrics &metrics)
-            : workerIndex_(workerIndex), metrics_(metrics)
+        PlanRunner::PlanRunner(unsigned int workerIndex, Metrics &metrics, UpdateObserver observer)
+            : workerIndex_(workerIndex), metrics_(metrics), observer_(std::move(observer))
         {
         }
 
@@ -379,7 +396,7 @@ namespace gitstar
         {
             const PlanJob &job = session->job();
             const auto &jointNames = job.world->jointNames();
-            UpdateStream stream(session, jointNames, job.plannerId);
+            UpdateStream stream(session, jointNames, job.plannerId, observer_);
             v1::ResultCode code = v1::NO_SOLUTION_IN_TIME;
             std::string message;
             double finalCost = std::numeric_limits<double>::infinity();

@@ -7,6 +7,8 @@
 
 #include "gitstar/planner/Version.h"
 #include "gitstar/planner/bench/PlannerFactory.h"
+#include "gitstar/planner/robot/BuiltinArm.h"
+#include "gitstar/planner/scene/BuiltinScenes.h"
 #include "gitstar/server/LatestWinsSlot.h"
 
 namespace gitstar
@@ -329,7 +331,13 @@ namespace gitstar
             {
                 response->add_problems(name);
             }
+            // Point robots plan in stored scenes; the built-in arm plans in the built-in scenes (as problems).
             response->add_robots("point");
+            response->add_robots(robot::builtinArmName);
+            for (const auto &name : scene::builtinSceneNames())
+            {
+                response->add_scenes(name);
+            }
             response->set_workers(pool_.workers());
             response->set_queue_depth(static_cast<std::uint32_t>(pool_.queueDepthLimit()));
             response->set_max_budget(settings_.limits.maxBudget);

@@ -20,6 +20,11 @@
 #include "gitstar/server/PlanRunner.h"
 #include "gitstar/server/PlanningService.h"
 
+#ifdef GITSTAR_HAVE_DDS
+#include "gitstar/dds/CommandLine.h"
+#include "gitstar/dds/DdsMirror.h"
+#endif
+
 namespace
 {
     struct Options
@@ -102,6 +107,10 @@ int main(int argc, char **argv)
         ->envname("GITSTAR_LOG_LEVEL")
         ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
         ->capture_default_str();
+#ifdef GITSTAR_HAVE_DDS
+    gitstar::dds::MirrorFlags ddsFlags;
+    gitstar::dds::addMirrorFlags(app, ddsFlags);
+#endif
     app.add_flag_callback(
         "--version",
         []
@@ -127,13 +136,62 @@ int main(int argc, char **argv)
     sigaddset(&stopSignals, SIGINT);
     pthread_sigmask(SIG_BLOCK, &stopSignals, nullptr);
 
+    PlanRunner::UpdateObserver mirrorUpdates;
+#ifdef GITSTAR_HAVE_DDS
+    // Before anything else in the process creates a DDS participant (startMirror sets CYCLONEDDS_URI).
+    std::unique_ptr<gitstar::dds::DdsMirror> mirror;
+    try
+    {
+        mirror = gitstar::dds::startMirror(ddsFlags);
+    }
+    catch (const std::exception &error)
+    {
+        spdlog::critical("cannot start the DDS mirror: {}", error.what());
+        return 2;
+    }
+    if (mirror)
+    {
+        mirrorUpdates = [&mirror](const PlanJob &job, const gitstar::v1::PlanUpdate &update)
+        {
+            gitstar::dds::UpdateRecord record;
+            record.requestId = job.request.request_id();
+            record.sequence = static_cast<std::uint32_t>(update.sequence());
+            const bool isFinal = update.kind() == gitstar::v1::FINAL;
+            record.kind = isFinal ? gitstar::dds::UpdateKind::Final : gitstar::dds::UpdateKind::Improved;
+            record.resultCode = isFinal ? gitstar::v1::ResultCode_Name(update.code()) : "";
+            record.cost = update.cost();
+            record.elapsedSeconds = update.elapsed();
+            record.jointNames.assign(update.path().joint_names().begin(), update.path().joint_names().end());
+            for (const auto &waypoint : update.path().waypoints())
+            {
+                record.waypoints.emplace_back(waypoint.positions().begin(), waypoint.positions().end());
+            }
+            mirror->publish(record);
+            gitstar::dds::StatusRecord status;
+            status.requestId = record.requestId;
+            status.state = !isFinal                                  ? gitstar::dds::PlanState::Running
+                           : update.code() == gitstar::v1::SUCCESS   ? gitstar::dds::PlanState::Succeeded
+                           : update.code() == gitstar::v1::CANCELLED ? gitstar::dds::PlanState::Cancelled
+                                                                     : gitstar::dds::PlanState::Failed;
+            status.resultCode = record.resultCode;
+            status.planner = update.planner_id();
+            status.updates = record.sequence;
+            status.bestCost = update.cost();
+            status.elapsedSeconds = update.elapsed();
+            mirror->publishStatus(status);
+        };
+        spdlog::info("dds mirror on domain {}", ddsFlags.options.domainId);
+    }
+#endif
+
     const unsigned int workers = options.workers != 0 ? options.workers : availableCpus();
     SceneCache cache(options.sceneCacheBytes);
     Metrics metrics([&cache] { return cache.statistics(); });
     metrics.setWorkers(workers);
     WorkerPool pool(
         workers, options.queueDepth,
-        [&metrics](unsigned int index) { return std::make_unique<PlanRunner>(index, metrics); },
+        [&metrics, &mirrorUpdates](unsigned int index)
+        { return std::make_unique<PlanRunner>(index, metrics, mirrorUpdates); },
         [&metrics](std::size_t queued, std::size_t running)
         {
             metrics.setQueueDepth(static_cast<double>(queued));

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -22,7 +23,11 @@ namespace gitstar
         class PlanRunner : public JobRunner
         {
         public:
-            PlanRunner(unsigned int workerIndex, Metrics &metrics);
+            /** Sees every update a plan sends, on the planner thread, after it went to the stream; for mirrors
+                such as DDS. Must not block for long. */
+            using UpdateObserver = std::function<void(const PlanJob &job, const v1::PlanUpdate &update)>;
+
+            PlanRunner(unsigned int workerIndex, Metrics &metrics, UpdateObserver observer = {});
 
             void run(const PlanSessionPtr &session) override;
 
@@ -41,6 +46,7 @@ namespace gitstar
 
             unsigned int workerIndex_;
             Metrics &metrics_;
+            UpdateObserver observer_;
             std::unique_ptr<Context> context_;
         };
     }  // namespace server
