@@ -40,6 +40,15 @@ if(GITSTAR_BUILD_BENCHMARKS)
     get_filename_component(_name ${_source} NAME_WE)
     add_executable(bench_${_name} ${_source})
     target_link_libraries(bench_${_name} PRIVATE gitstar::planner benchmark::benchmark benchmark::benchmark_main)
+    foreach(_lib gitstar_client gitstar_server_core gitstar_dds)
+      if(GITSTAR_BUILD_SERVICE AND TARGET ${_lib})
+        target_link_libraries(bench_${_name} PRIVATE ${_lib})
+      endif()
+    endforeach()
+    target_compile_definitions(bench_${_name} PRIVATE
+      GITSTAR_TEST_DATA_DIR="${GITSTAR_TEST_DATA_DIR}"
+      GITSTAR_BINARY_DIR="${CMAKE_BINARY_DIR}"
+      GITSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     gitstar_target_defaults(bench_${_name})
   endforeach()
 endif()
