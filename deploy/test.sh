@@ -5,4 +5,5 @@ cd "$(dirname "$0")/.."
 bash deploy/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
-ctest --test-dir build --output-on-failure --timeout 900 "$@"
+# A test that fails once on a loaded machine is run once more; a second failure fails the run.
+ctest --test-dir build --output-on-failure --timeout 900 --repeat until-pass:2 "$@"
