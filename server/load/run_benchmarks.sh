@@ -25,17 +25,17 @@ trap stop_server EXIT
 echo "== machine: $(nproc) CPUs, load $(cut -d' ' -f1-3 /proc/loadavg)"
 start_server 1
 echo "== ttfb (1 worker, cached scene, rrtconnect)"
-"$bin/gitstar-load" --server "$grpc" ttfb --requests 1000
+"$bin/gitstar-load" --server "$grpc" ttfb --requests "${TTFB_REQUESTS:-1000}"
 echo "== improvement latency (1 worker, DW-R4, rrtstar, 1 s plans)"
 "$bin/gitstar-load" --server "$grpc" latency --requests 10 --time 1
 echo "== throughput, 1 worker"
-"$bin/gitstar-load" --server "$grpc" throughput --clients 2 --duration 10 --time 0.05
+"$bin/gitstar-load" --server "$grpc" throughput --clients 2 --duration "${DURATION:-10}" --time 0.05
 stop_server
 start_server 2
 echo "== throughput, 2 workers"
-"$bin/gitstar-load" --server "$grpc" throughput --clients 4 --duration 10 --time 0.05
+"$bin/gitstar-load" --server "$grpc" throughput --clients 4 --duration "${DURATION:-10}" --time 0.05
 stop_server
 start_server 2
 echo "== soak ($soak plans, 2 workers)"
-"$bin/gitstar-load" --server "$grpc" --metrics "$metrics" soak --requests "$soak" --warmup 1000 --clients 2
+"$bin/gitstar-load" --server "$grpc" --metrics "$metrics" soak --requests "$soak" --warmup "${WARMUP:-1000}" --clients 2
 stop_server
