@@ -731,7 +731,8 @@ namespace gitstar
             {
                 finalCost = 0.0;
             }
-            stream.sendFinal(code, finalCost, finalPath, reachedGoal, message);
+            // Metrics and the log line first: once the FINAL is out, the client may send its next request, and
+            // this worker should be free for it by then.
 
             const auto finished = SteadyClock::now();
             const double duration = secondsBetween(job.received, finished);
@@ -755,6 +756,7 @@ namespace gitstar
                 stream.timeToFirstSolution() ? fmt::format("{:.4f}", *stream.timeToFirstSolution()) : "none",
                 finalPath.empty() ? "none" : fmt::format("{:.6g}", finalCost), stream.improvedSent(), duration,
                 workerIndex_, message.empty() ? "" : " message=", message);
+            stream.sendFinal(code, finalCost, finalPath, reachedGoal, message);
         }
     }  // namespace server
 }  // namespace gitstar
