@@ -2,6 +2,7 @@
 # gitstarConfig.cmake, so that outside projects see exactly the same targets.
 include(CMakeFindDependencyMacro)
 
+find_dependency(Threads)
 find_dependency(Eigen3 3.3 NO_MODULE)
 find_dependency(fcl)
 find_dependency(Boost COMPONENTS serialization filesystem system)
