@@ -148,7 +148,7 @@ namespace gitstar
                    << "set datafile separator ','\n"
                    << "set datafile missing 'nan'\n"
                    << "set key autotitle columnhead top right\n"
-                   << "set title 'RGP fitness over generations (lower is better; EIT* ~ 800)'\n"
+                   << "set title 'RGP fitness over generations (lower is better; EIT* scores about 800)'\n"
                    << "set xlabel 'generation'\nset ylabel 'fitness'\nset grid\n"
                    << "plot '" << csvPath << "' using 1:3 with linespoints lw 2 title 'train min', "
                    << "'' using 1:4 with lines lw 2 title 'train mean', "
