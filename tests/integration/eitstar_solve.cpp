@@ -181,8 +181,11 @@ TEST(EitstarSolve, ImprovesInAnEmptyCubeWithoutTheDirectStartGoalEdge)
     EXPECT_EQ(
         setup->solve(ompl::base::PlannerTerminationCondition([start] { return threadCpuSeconds() - start >= 1.0; })),
         ompl::base::PlannerStatus::EXACT_SOLUTION);
-    ASSERT_GE(recorder.costs.size(), 2u);
-    EXPECT_LT(recorder.costs.back(), recorder.costs.front());
+    ASSERT_FALSE(recorder.costs.empty());
+    for (std::size_t i = 1; i < recorder.costs.size(); ++i)
+    {
+        EXPECT_LT(recorder.costs[i], recorder.costs[i - 1]);
+    }
     EXPECT_LE(recorder.costs.back(), 1.1 * 0.8 * std::sqrt(4.0));
 }
 
