@@ -47,11 +47,9 @@ namespace
         const auto geometry = FclGeometry::build(Scene::create({object}));
         CollisionWorld world(geometry);
         const FclShape query(pair.query);
-        fcl::CollisionObjectd queryObject(query.geometry());
         Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
         pose.translation() = Eigen::Vector3d(x, 0.0, 0.0);
-        queryObject.setTransform(pose);
-        return world.collides(queryObject, query.worldBox(pose));
+        return world.collides(*query.geometry(), pose, query.worldBox(pose));
     }
 
     std::vector<PairCase> cases()
@@ -141,10 +139,7 @@ namespace
             pa.linear() = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
             pb.linear() = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
             pb.translation() = 0.6 * Eigen::Vector3d(uniform(), uniform(), uniform());
-            fcl::CollisionObjectd oa(a.geometry()), ob(b.geometry());
-            oa.setTransform(pa);
-            ob.setTransform(pb);
-            const bool fclHit = fclCollide(oa, ob, request, result);
+            const bool fclHit = fclCollide(*a.geometry(), pa, *b.geometry(), pb, request, result);
             const Eigen::Vector3d za = pa.linear().col(2) * 0.25, zb = pb.linear().col(2) * 0.15;
             const double d = std::sqrt(segmentDistanceSquared(pa.translation() - za, pa.translation() + za,
                                                               pb.translation() - zb, pb.translation() + zb));

@@ -19,7 +19,6 @@ namespace gitstar
         {
             for (const auto &shape : chain_->shapes())
             {
-                shapeObjects_.push_back(std::make_unique<fcl::CollisionObjectd>(shape.fcl->geometry()));
                 double radius = -1.0, halfLength = 0.0;
                 if (const auto *capsule = std::get_if<scene::Capsule>(&shape.geometry))
                 {
@@ -33,8 +32,9 @@ namespace gitstar
                 sweptRadius_.push_back(radius);
                 halfLength_.push_back(halfLength);
             }
-            segmentStart_.resize(shapeObjects_.size());
-            segmentEnd_.resize(shapeObjects_.size());
+            shapeToWorld_.resize(chain_->shapes().size(), Eigen::Isometry3d::Identity());
+            segmentStart_.resize(chain_->shapes().size());
+            segmentEnd_.resize(chain_->shapes().size());
         }
 
         Eigen::AlignedBox3d ChainCollisionChecker::place(const double *q)
@@ -44,8 +44,8 @@ namespace gitstar
             const auto &shapes = chain_->shapes();
             for (std::size_t i = 0; i < shapes.size(); ++i)
             {
-                const Eigen::Isometry3d shapeToWorld = linkToWorld_[shapes[i].link] * shapes[i].origin;
-                shapeObjects_[i]->setTransform(shapeToWorld);
+                const Eigen::Isometry3d &shapeToWorld = shapeToWorld_[i] =
+                    linkToWorld_[shapes[i].link] * shapes[i].origin;
                 shapeBoxes_[i] = shapes[i].fcl->worldBox(shapeToWorld);
                 const Eigen::Vector3d axis = shapeToWorld.linear().col(2) * halfLength_[i];
                 segmentStart_[i] = shapeToWorld.translation() - axis;
@@ -63,7 +63,8 @@ namespace gitstar
             std::size_t hit = 0;
             for (std::size_t i = 0; i < shapes.size(); ++i)
             {
-                if (world_.collides(*shapeObjects_[i], shapeBoxes_[i], report != nullptr ? &hit : nullptr))
+                if (world_.collides(*shapes[i].fcl->geometry(), shapeToWorld_[i], shapeBoxes_[i],
+                                    report != nullptr ? &hit : nullptr))
                 {
                     if (report != nullptr)
                     {
@@ -83,9 +84,11 @@ namespace gitstar
                         continue;
                     }
                     const bool swept = sweptRadius_[a] >= 0.0 && sweptRadius_[b] >= 0.0;
-                    const bool hit = swept ? scene::capsulesIntersect(segmentStart_[a], segmentEnd_[a], sweptRadius_[a],
-                                                                      segmentStart_[b], segmentEnd_[b], sweptRadius_[b])
-                                           : scene::fclCollide(*shapeObjects_[a], *shapeObjects_[b], request_, result_);
+                    const bool hit =
+                        swept ? scene::capsulesIntersect(segmentStart_[a], segmentEnd_[a], sweptRadius_[a],
+                                                         segmentStart_[b], segmentEnd_[b], sweptRadius_[b])
+                              : scene::fclCollide(*shapes[a].fcl->geometry(), shapeToWorld_[a],
+                                                  *shapes[b].fcl->geometry(), shapeToWorld_[b], request_, result_);
                     if (hit)
                     {
                         if (report != nullptr)
@@ -116,9 +119,10 @@ namespace gitstar
         {
             place(q);
             double best = std::numeric_limits<double>::infinity();
-            for (const auto &object : shapeObjects_)
+            const auto &shapes = chain_->shapes();
+            for (std::size_t i = 0; i < shapes.size(); ++i)
             {
-                best = std::min(best, world_.distance(*object));
+                best = std::min(best, world_.distance(*shapes[i].fcl->geometry(), shapeToWorld_[i]));
             }
             return best;
         }

@@ -147,21 +147,17 @@ namespace gitstar
               world_(robot_->geometry_),
               boxes_(robot_->fclShapes_.size())
         {
-            for (const auto &shape : robot_->fclShapes_)
-            {
-                objects_.push_back(std::make_unique<fcl::CollisionObjectd>(shape->geometry()));
-            }
+            poses_.resize(robot_->fclShapes_.size(), Eigen::Isometry3d::Identity());
             specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
         }
 
         void RigidBodyValidityChecker::place(const ompl::base::State *state) const
         {
             const Eigen::Isometry3d body = robot_->bodyPose(state);
-            for (std::size_t i = 0; i < objects_.size(); ++i)
+            for (std::size_t i = 0; i < poses_.size(); ++i)
             {
-                const Eigen::Isometry3d shapeToWorld = body * robot_->shapes_[i].pose.toIsometry();
-                objects_[i]->setTransform(shapeToWorld);
-                boxes_[i] = robot_->fclShapes_[i]->worldBox(shapeToWorld);
+                poses_[i] = body * robot_->shapes_[i].pose.toIsometry();
+                boxes_[i] = robot_->fclShapes_[i]->worldBox(poses_[i]);
             }
         }
 
@@ -172,9 +168,9 @@ namespace gitstar
                 return false;
             }
             place(state);
-            for (std::size_t i = 0; i < objects_.size(); ++i)
+            for (std::size_t i = 0; i < poses_.size(); ++i)
             {
-                if (world_.collides(*objects_[i], boxes_[i]))
+                if (world_.collides(*robot_->fclShapes_[i]->geometry(), poses_[i], boxes_[i]))
                 {
                     return false;
                 }
@@ -186,9 +182,9 @@ namespace gitstar
         {
             place(state);
             double best = std::numeric_limits<double>::infinity();
-            for (const auto &object : objects_)
+            for (std::size_t i = 0; i < poses_.size(); ++i)
             {
-                best = std::min(best, world_.distance(*object));
+                best = std::min(best, world_.distance(*robot_->fclShapes_[i]->geometry(), poses_[i]));
             }
             return best;
         }

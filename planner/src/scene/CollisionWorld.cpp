@@ -19,11 +19,12 @@ namespace gitstar
             return request;
         }
 
-        bool fclCollide(const fcl::CollisionObjectd &a, const fcl::CollisionObjectd &b,
+        bool fclCollide(const fcl::CollisionGeometryd &a, const Eigen::Isometry3d &aToWorld,
+                        const fcl::CollisionGeometryd &b, const Eigen::Isometry3d &bToWorld,
                         const fcl::CollisionRequestd &request, fcl::CollisionResultd &result)
         {
             result.clear();
-            return fcl::collide(&a, &b, request, result) > 0;
+            return fcl::collide(&a, aToWorld, &b, bToWorld, request, result) > 0;
         }
 
         namespace
@@ -31,10 +32,9 @@ namespace gitstar
             /** FCL 0.7 has no distance for planes and half spaces (it returns -1). Use the distance from the
                 plane to the query's world box instead: exact for boxes, a lower bound for other shapes. */
             double unboundedDistance(const FclGeometry &world, const FclGeometry::Entry &entry,
-                                     const fcl::CollisionObjectd &query)
+                                     const fcl::CollisionGeometryd &query, const Eigen::Isometry3d &tf)
             {
-                const auto *geometry = query.collisionGeometry().get();
-                const Eigen::Isometry3d &tf = query.getTransform();
+                const auto *geometry = &query;
                 // The query's local AABB transformed to the world gives a box containing it.
                 const Eigen::Vector3d centre = tf * geometry->aabb_local.center();
                 const Eigen::Vector3d half = 0.5 * (geometry->aabb_local.max_ - geometry->aabb_local.min_);
@@ -78,15 +78,6 @@ namespace gitstar
         CollisionWorld::CollisionWorld(FclGeometryPtr geometry)
             : geometry_(std::move(geometry)), request_(booleanCollisionRequest())
         {
-            const auto &entries = geometry_->entries();
-            objects_.reserve(entries.size());
-            for (const auto &entry : entries)
-            {
-                auto object = std::make_unique<fcl::CollisionObjectd>(entry.shape.geometry());
-                object->setTransform(entry.shapeToWorld);
-                object->computeAABB();
-                objects_.push_back(std::move(object));
-            }
             distanceRequest_.enable_nearest_points = false;
             distanceRequest_.gjk_solver_type = fcl::GST_INDEP;
             resetCandidates();
@@ -94,7 +85,7 @@ namespace gitstar
 
         void CollisionWorld::resetCandidates()
         {
-            candidates_.resize(objects_.size());
+            candidates_.resize(geometry_->entries().size());
             for (std::size_t i = 0; i < candidates_.size(); ++i)
             {
                 candidates_[i] = static_cast<std::uint32_t>(i);
@@ -115,8 +106,8 @@ namespace gitstar
             }
         }
 
-        bool CollisionWorld::collides(const fcl::CollisionObjectd &query, const Eigen::AlignedBox3d &queryBox,
-                                      std::size_t *hitEntry)
+        bool CollisionWorld::collides(const fcl::CollisionGeometryd &query, const Eigen::Isometry3d &queryToWorld,
+                                      const Eigen::AlignedBox3d &queryBox, std::size_t *hitEntry)
         {
             const auto &entries = geometry_->entries();
             for (std::uint32_t index : candidates_)
@@ -125,7 +116,8 @@ namespace gitstar
                 {
                     continue;
                 }
-                if (fclCollide(query, *objects_[index], request_, result_))
+                if (fclCollide(query, queryToWorld, *entries[index].shape.geometry(), entries[index].shapeToWorld,
+                               request_, result_))
                 {
                     if (hitEntry != nullptr)
                     {
@@ -137,21 +129,22 @@ namespace gitstar
             return false;
         }
 
-        double CollisionWorld::distance(const fcl::CollisionObjectd &query)
+        double CollisionWorld::distance(const fcl::CollisionGeometryd &query, const Eigen::Isometry3d &queryToWorld)
         {
             double best = std::numeric_limits<double>::infinity();
             const auto &entries = geometry_->entries();
-            for (std::size_t i = 0; i < objects_.size(); ++i)
+            for (std::size_t i = 0; i < entries.size(); ++i)
             {
                 double d = 0.0;
                 if (entries[i].shape.isUnbounded())
                 {
-                    d = unboundedDistance(*geometry_, entries[i], query);
+                    d = unboundedDistance(*geometry_, entries[i], query, queryToWorld);
                 }
                 else
                 {
                     distanceResult_.clear();
-                    d = fcl::distance(&query, objects_[i].get(), distanceRequest_, distanceResult_);
+                    d = fcl::distance(&query, queryToWorld, entries[i].shape.geometry().get(), entries[i].shapeToWorld,
+                                      distanceRequest_, distanceResult_);
                 }
                 best = std::min(best, std::max(0.0, d));
                 if (best == 0.0)

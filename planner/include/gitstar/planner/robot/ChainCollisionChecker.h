@@ -23,7 +23,7 @@ namespace gitstar
         };
 
         /** One worker's collision checker for a chain in a scene. The chain and the scene geometry are shared
-            and read-only; the FK buffers, link collision objects and the CollisionWorld are this object's own,
+            and read-only; the FK buffers, shape poses and the CollisionWorld are this object's own,
             so checks allocate nothing and need no lock. Use one instance per thread.
 
             A check runs forward kinematics, bounds every link shape and the whole robot with boxes, keeps only
@@ -66,7 +66,7 @@ namespace gitstar
             scene::CollisionWorld world_;
             bool selfCollision_;
             std::vector<Eigen::Isometry3d> linkToWorld_;
-            std::vector<std::unique_ptr<fcl::CollisionObjectd>> shapeObjects_;
+            std::vector<Eigen::Isometry3d> shapeToWorld_;
             std::vector<Eigen::AlignedBox3d> shapeBoxes_;
             /** Per shape: radius of the capsule or sphere (negative for other shapes), half segment length, and
                 the world segment end points of the last placement. */

@@ -41,7 +41,7 @@ namespace gitstar
             scene::FclGeometryPtr geometry_;
         };
 
-        /** Validity checker for a RigidBodyRobot; owns its collision objects and world, one thread at a time. */
+        /** Validity checker for a RigidBodyRobot; owns its shape poses and world, one thread at a time. */
         class RigidBodyValidityChecker : public ompl::base::StateValidityChecker
         {
         public:
@@ -57,7 +57,7 @@ namespace gitstar
 
             std::shared_ptr<const RigidBodyRobot> robot_;
             mutable scene::CollisionWorld world_;
-            mutable std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects_;
+            mutable std::vector<Eigen::Isometry3d> poses_;
             mutable std::vector<Eigen::AlignedBox3d> boxes_;
         };
     }  // namespace robot

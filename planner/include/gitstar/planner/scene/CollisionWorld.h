@@ -16,9 +16,10 @@ namespace gitstar
 {
     namespace scene
     {
-        /** One worker's view of a shared FclGeometry: its own fcl::CollisionObjects pointing at the shared
-            geometry, its own candidate list and its own request/result buffers. Queries mutate only this
-            object, so workers on one scene need no lock; a CollisionWorld itself must stay on one thread.
+        /** One worker's view of a shared FclGeometry: its own candidate list and request/result buffers. It
+            calls FCL's geometry-plus-transform overloads, which only read the shared geometry (constructing an
+            fcl::CollisionObject would write the geometry's local box, a data race between workers). Queries mutate only
+           this object, so workers on one scene need no lock; a CollisionWorld itself must stay on one thread.
 
             Queries are boolean and stop at the first contact. Before any narrow phase a query's world box is
             tested against every candidate's box; restrictCandidates() first shrinks the candidates to those
@@ -41,15 +42,14 @@ namespace gitstar
 
             /** True if query (its transform already set) touches or penetrates a candidate. queryBox is its
                 world box. When it collides and hitEntry is non-null, *hitEntry is the entry index. */
-            bool collides(const fcl::CollisionObjectd &query, const Eigen::AlignedBox3d &queryBox,
-                          std::size_t *hitEntry = nullptr);
+            bool collides(const fcl::CollisionGeometryd &query, const Eigen::Isometry3d &queryToWorld,
+                          const Eigen::AlignedBox3d &queryBox, std::size_t *hitEntry = nullptr);
 
             /** Smallest distance between query and any entry (not only candidates), 0 if they intersect. */
-            double distance(const fcl::CollisionObjectd &query);
+            double distance(const fcl::CollisionGeometryd &query, const Eigen::Isometry3d &queryToWorld);
 
         private:
             FclGeometryPtr geometry_;
-            std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects_;
             std::vector<std::uint32_t> candidates_;
             fcl::CollisionRequestd request_;
             fcl::CollisionResultd result_;
@@ -60,8 +60,9 @@ namespace gitstar
         /** The collision request every checker uses: boolean, one contact, no contact data. */
         fcl::CollisionRequestd booleanCollisionRequest();
 
-        /** True if the two objects collide; result is cleared first. */
-        bool fclCollide(const fcl::CollisionObjectd &a, const fcl::CollisionObjectd &b,
+        /** True if the two placed geometries collide; result is cleared first. Reads the geometries only. */
+        bool fclCollide(const fcl::CollisionGeometryd &a, const Eigen::Isometry3d &aToWorld,
+                        const fcl::CollisionGeometryd &b, const Eigen::Isometry3d &bToWorld,
                         const fcl::CollisionRequestd &request, fcl::CollisionResultd &result);
     }  // namespace scene
 }  // namespace gitstar
