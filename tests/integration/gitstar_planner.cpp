@@ -220,3 +220,30 @@ TEST(GitstarParameters, AreDeclaredAndValidated)
     planner.setHeuristic("(g_t + h_s, e_s)");
     EXPECT_EQ(planner.heuristic().componentCount(), 2u);
 }
+
+TEST(GitstarConverges, ToTheStraightLineInAnEmptyCube)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    for (const std::string heuristic : {"paper", "eit"})
+    {
+        auto space = std::make_shared<ob::RealVectorStateSpace>(4u);
+        space->setBounds(0.0, 1.0);
+        ompl::geometric::SimpleSetup setup(space);
+        setup.setStateValidityChecker([](const ob::State *) { return true; });
+        ob::ScopedState<> start(space), goal(space);
+        for (unsigned int i = 0u; i < 4u; ++i)
+        {
+            start[i] = 0.1;
+            goal[i] = 0.9;
+        }
+        setup.setStartAndGoalStates(start, goal);
+        auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(setup.getSpaceInformation());
+        objective->setCostThreshold(ob::Cost(0.0));
+        setup.setOptimizationObjective(objective);
+        setup.setPlanner(gitstar::PlannerFactory::create("gitstar:" + heuristic, setup.getSpaceInformation()));
+        setup.getSpaceInformation()->setStateValidityCheckingResolution(1e-3);
+        ASSERT_EQ(setup.solve(cpuSeconds(1.0)), ob::PlannerStatus::EXACT_SOLUTION) << heuristic;
+        const double straightLine = 0.8 * 2.0;  // |(0.8, 0.8, 0.8, 0.8)|
+        EXPECT_LE(setup.getProblemDefinition()->getSolutionPath()->length(), 1.01 * straightLine) << heuristic;
+    }
+}
