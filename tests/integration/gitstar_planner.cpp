@@ -4,6 +4,7 @@
 #include <ctime>
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -159,47 +160,50 @@ namespace
     }
 }  // namespace
 
+namespace
+{
+    constexpr std::uint64_t kComparedIterations = 20000u;
+    constexpr std::uint32_t kComparedSeed = 7u;
+
+    /** The cost sequence of a planner on DW-R4 from the compared seed, with the given parameters switched off. */
+    template <typename PlannerT>
+    std::vector<double> dividingWallsCosts(const std::string &heuristic = "",
+                                           const std::vector<std::string> &switchedOff = {})
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        ompl::RNG::setSeed(kComparedSeed);
+        auto setup = problem("dividing_walls", 4u)->makeSetup();
+        std::shared_ptr<PlannerT> planner;
+        if constexpr (std::is_same_v<PlannerT, gitstar::GITstar>)
+        {
+            planner = std::make_shared<PlannerT>(setup->getSpaceInformation(), heuristic);
+        }
+        else
+        {
+            planner = std::make_shared<PlannerT>(setup->getSpaceInformation());
+        }
+        for (const std::string &parameter : switchedOff)
+        {
+            EXPECT_TRUE(planner->params().setParam(parameter, "0")) << parameter;
+        }
+        return costSequence(planner, setup, kComparedIterations);
+    }
+}  // namespace
+
 TEST(GitstarIsEitstar, WithTheEitHeuristicAndEveryFeatureOff)
 {
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    const auto dividingWalls = problem("dividing_walls", 4u);
-    constexpr std::uint64_t iterations = 20000u;
-
-    ompl::RNG::setSeed(7u);
-    auto eitSetup = dividingWalls->makeSetup();
-    const std::vector<double> eit =
-        costSequence(std::make_shared<gitstar::EITstar>(eitSetup->getSpaceInformation()), eitSetup, iterations);
-
-    ompl::RNG::setSeed(7u);
-    auto gitSetup = dividingWalls->makeSetup();
-    auto git = std::make_shared<gitstar::GITstar>(gitSetup->getSpaceInformation(), "eit");
-    git->params().setParam("use_potential_field", "0");
-    git->params().setParam("use_dynamic_importance", "0");
-    git->params().setParam("use_adaptive_inflation", "0");
-    git->params().setParam("use_adaptive_truncation", "0");
-    const std::vector<double> gitCosts = costSequence(git, gitSetup, iterations);
-
+    const std::vector<double> eit = dividingWallsCosts<gitstar::EITstar>();
+    const std::vector<double> git = dividingWallsCosts<gitstar::GITstar>(
+        "eit", {"use_potential_field", "use_dynamic_importance", "use_adaptive_inflation", "use_adaptive_truncation"});
     ASSERT_GE(eit.size(), 2u) << "the comparison needs a few improvements to mean anything";
-    EXPECT_EQ(gitCosts, eit);
+    EXPECT_EQ(git, eit);
 }
 
 TEST(GitstarIsEitstar, TheAdaptiveFactorsChangeTheSearch)
 {
     // The counterpart of the test above: if switching the factors on changed nothing, the equality would prove
     // nothing about the switches.
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    const auto dividingWalls = problem("dividing_walls", 4u);
-    constexpr std::uint64_t iterations = 20000u;
-
-    ompl::RNG::setSeed(7u);
-    auto eitSetup = dividingWalls->makeSetup();
-    const std::vector<double> eit =
-        costSequence(std::make_shared<gitstar::EITstar>(eitSetup->getSpaceInformation()), eitSetup, iterations);
-
-    ompl::RNG::setSeed(7u);
-    auto gitSetup = dividingWalls->makeSetup();
-    auto git = std::make_shared<gitstar::GITstar>(gitSetup->getSpaceInformation(), "eit");
-    EXPECT_NE(costSequence(git, gitSetup, iterations), eit);
+    EXPECT_NE(dividingWallsCosts<gitstar::GITstar>("eit"), dividingWallsCosts<gitstar::EITstar>());
 }
 
 TEST(GitstarParameters, AreDeclaredAndValidated)
