@@ -119,15 +119,29 @@ TEST(ServicePlanStreamCancel, CancelMidPlanFreesTheWorker)
     EXPECT_LT(queueWait(updates.back()), 2.0);
 }
 
-TEST(ServicePlanStreamCancel, ClientDeadlineGivesDeadlineExceededAndFreesTheWorker)
+TEST(ServicePlanStreamCancel, ClientDeadlineEndsTheCallAndFreesTheWorker)
 {
     ServerProcess server({"--workers", "1", "--queue-depth", "1"});
     ASSERT_TRUE(server.started());
     Client::PlanOptions options;
     options.deadlineSeconds = 0.5;
     std::vector<v1::PlanUpdate> updates;
+    const auto started = std::chrono::steady_clock::now();
     auto status = server.client().plan(problemRequest("dividing_walls", 4, 30.0, "rrtstar"), updates, options);
-    EXPECT_EQ(status.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED) << status.error_message();
+    // The server stops planning 5 ms before a client deadline so that the best path can still arrive (see
+    // PlanningService): on an idle machine the call ends OK with a FINAL just before the deadline; when the
+    // machine is slow the deadline wins and gRPC reports DEADLINE_EXCEEDED. Either way the call ends at the
+    // deadline, not after the 30 s budget.
+    if (status.ok())
+    {
+        ASSERT_FALSE(updates.empty());
+        EXPECT_EQ(updates.back().kind(), v1::FINAL);
+    }
+    else
+    {
+        EXPECT_EQ(status.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED) << status.error_message();
+    }
+    EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(5));
 
     updates.clear();
     status = server.client().plan(problemRequest("dividing_walls", 4, 0.3, "rrtconnect"), updates);
