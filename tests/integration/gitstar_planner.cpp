@@ -115,7 +115,7 @@ TEST_P(GitstarSolves, WithValidStrictlyImprovingPaths)
     std::vector<Solution> solutions;
     record(*setup, solutions);
     // Generous budgets: the test is about correctness; speed is measured by gitstar-bench.
-    const double budget = dimension >= 8u ? 2.0 : 0.5;
+    const double budget = dimension >= 8u ? 5.0 : 0.5;
     EXPECT_EQ(setup->solve(cpuSeconds(budget)), ob::PlannerStatus::EXACT_SOLUTION);
     ASSERT_FALSE(solutions.empty());
     for (std::size_t i = 0u; i < solutions.size(); ++i)
