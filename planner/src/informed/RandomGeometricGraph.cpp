@@ -127,28 +127,21 @@ namespace gitstar
 
         StateId RandomGeometricGraph::addStart(const ompl::base::State *state)
         {
-            ompl::base::State *raw = allocateRaw();
-            si_->copyState(raw, state);
-            const StateId id = allocateState(raw);
-            states_[id].isStart = true;
-            starts_.push_back(id);
-            nn_->add(id);
-            beginEpochWithAdditions();
-            noteAdded(id);
-            if (features_ != nullptr)
-            {
-                features_->onStateAdded(id, raw);
-            }
-            return id;
+            return addRoot(state, true);
         }
 
         StateId RandomGeometricGraph::addGoal(const ompl::base::State *state)
         {
+            return addRoot(state, false);
+        }
+
+        StateId RandomGeometricGraph::addRoot(const ompl::base::State *state, bool isStart)
+        {
             ompl::base::State *raw = allocateRaw();
             si_->copyState(raw, state);
             const StateId id = allocateState(raw);
-            states_[id].isGoal = true;
-            goals_.push_back(id);
+            (isStart ? states_[id].isStart : states_[id].isGoal) = true;
+            (isStart ? starts_ : goals_).push_back(id);
             nn_->add(id);
             beginEpochWithAdditions();
             noteAdded(id);

@@ -117,6 +117,8 @@ namespace gitstar
             };
 
             StateId allocateState(ompl::base::State *raw);
+            /** Adds a start (isStart) or a goal: the shared part of addStart and addGoal. */
+            StateId addRoot(const ompl::base::State *state, bool isStart);
             ompl::base::State *allocateRaw();
             void computeLowerBounds(const ompl::base::State *raw, double &costToCome, double &costToGo,
                                     Effort &effortToCome) const;
