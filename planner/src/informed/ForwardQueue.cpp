@@ -1,5 +1,7 @@
 #include "gitstar/planner/informed/ForwardQueue.h"
 
+#include "gitstar/planner/informed/SlotStorage.h"
+
 #include <algorithm>
 #include <cmath>
 #include <tuple>
@@ -53,18 +55,7 @@ namespace gitstar
 
         ForwardQueue::Handle ForwardQueue::insert(const ForwardQueueElement &element)
         {
-            Handle handle;
-            if (freeSlots_.empty())
-            {
-                handle = static_cast<Handle>(slots_.size());
-                slots_.push_back(element);
-            }
-            else
-            {
-                handle = freeSlots_.back();
-                freeSlots_.pop_back();
-                slots_[handle] = element;
-            }
+            const Handle handle = storeInSlot(slots_, freeSlots_, element);
             byLowerBound_.push(handle);
             byEstimate_.push(handle);
             byEffort_.push(handle);

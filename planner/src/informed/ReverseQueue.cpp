@@ -1,5 +1,7 @@
 #include "gitstar/planner/informed/ReverseQueue.h"
 
+#include "gitstar/planner/informed/SlotStorage.h"
+
 #include <algorithm>
 
 namespace gitstar
@@ -56,18 +58,7 @@ namespace gitstar
 
         ReverseQueue::Handle ReverseQueue::insert(const ReverseQueueElement &element)
         {
-            Handle handle;
-            if (freeSlots_.empty())
-            {
-                handle = static_cast<Handle>(slots_.size());
-                slots_.push_back(element);
-            }
-            else
-            {
-                handle = freeSlots_.back();
-                freeSlots_.pop_back();
-                slots_[handle] = element;
-            }
+            const Handle handle = storeInSlot(slots_, freeSlots_, element);
             byKey_.push(handle);
             if (separateAdmissibleHeap_)
             {
