@@ -16,9 +16,12 @@
 #include <CLI/CLI.hpp>
 
 #include "gitstar/planner/Version.h"
+#include "gitstar/server/ConnectionAge.h"
 #include "gitstar/server/CpuQuota.h"
+#include "gitstar/server/HealthPort.h"
 #include "gitstar/server/PlanRunner.h"
 #include "gitstar/server/PlanningService.h"
+#include "gitstar/server/TransportSecurity.h"
 
 #ifdef GITSTAR_HAVE_DDS
 #include "gitstar/dds/CommandLine.h"
@@ -27,6 +30,8 @@
 
 namespace
 {
+    using gitstar::server::TransportSecurityOptions;
+
     struct Options
     {
         std::string listen{"127.0.0.1:50051"};
@@ -39,6 +44,9 @@ namespace
         double gracePeriod{5.0};
         std::string logLevel{"info"};
         std::string defaultPlanner;
+        TransportSecurityOptions security;
+        std::string healthListen;
+        double maxConnectionAge{0.0};
     };
 
     /** Splits "host:port" and replaces the port. */
@@ -75,7 +83,8 @@ int main(int argc, char **argv)
         ->envname("GITSTAR_LISTEN")
         ->capture_default_str();
     app.add_option("--metrics-listen", options.metricsListen,
-                   "Prometheus /metrics address; port 0 picks a free port, 'off' disables")
+                   "Prometheus /metrics address (plain HTTP, never TLS: keep it on loopback or a pod network); port 0 "
+                   "picks a free port, 'off' disables")
         ->envname("GITSTAR_METRICS_LISTEN")
         ->capture_default_str();
     app.add_option("--workers", options.workers, "Planning worker threads; 0 means the cgroup CPU quota")
@@ -107,6 +116,29 @@ int main(int argc, char **argv)
         ->envname("GITSTAR_LOG_LEVEL")
         ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
         ->capture_default_str();
+    app.add_option("--tls-cert", options.security.tlsCert,
+                   "PEM certificate chain: serve gRPC over TLS (with --tls-key)")
+        ->envname("GITSTAR_TLS_CERT");
+    app.add_option("--tls-key", options.security.tlsKey, "PEM private key of --tls-cert")->envname("GITSTAR_TLS_KEY");
+    app.add_option("--tls-client-ca", options.security.tlsClientCa,
+                   "PEM CA bundle: require client certificates signed by it (mutual TLS)")
+        ->envname("GITSTAR_TLS_CLIENT_CA");
+    app.add_option("--token-file", options.security.tokenFile,
+                   "File holding a bearer token every call must send as 'authorization: Bearer <token>' "
+                   "(grpc.health.v1.Health is exempt, for probes)")
+        ->envname("GITSTAR_TOKEN_FILE");
+    app.add_flag("--insecure", options.security.insecure,
+                 "Allow plaintext gRPC on a non-loopback --listen address (logs a warning)")
+        ->envname("GITSTAR_INSECURE");
+    app.add_option("--health-listen", options.healthListen,
+                   "Extra plaintext port serving only grpc.health.v1.Health, for Kubernetes grpc probes; may bind "
+                   "any address (default: none)")
+        ->envname("GITSTAR_HEALTH_LISTEN");
+    app.add_option("--max-connection-age", options.maxConnectionAge,
+                   "Seconds after which the server closes a client connection so clients rebalance onto new pods; "
+                   "streams in flight get max-budget + 30 s to finish (0: never)")
+        ->envname("GITSTAR_MAX_CONNECTION_AGE")
+        ->capture_default_str();
 #ifdef GITSTAR_HAVE_DDS
     gitstar::dds::MirrorFlags ddsFlags;
     gitstar::dds::addMirrorFlags(app, ddsFlags);
@@ -128,6 +160,22 @@ int main(int argc, char **argv)
     // OMPL's output handler is process-wide and its messages are unstructured; the server logs for it.
     ompl::msg::noOutputHandler();
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+
+    // Every transport mistake is reported before anything starts, with the flag to fix.
+    ServerTransport transport;
+    try
+    {
+        transport = makeServerTransport(options.security, options.listen);
+    }
+    catch (const std::exception &error)
+    {
+        spdlog::critical("{}", error.what());
+        return 2;
+    }
+    for (const auto &warning : transport.warnings)
+    {
+        spdlog::warn("{}", warning);
+    }
 
     // Signals are taken by sigwait() below; block them before any thread exists so none of them gets one.
     sigset_t stopSignals;
@@ -225,30 +273,64 @@ int main(int argc, char **argv)
     }
 
     grpc::EnableDefaultHealthCheckService(true);
+    std::unique_ptr<grpc::Server> server;
     grpc::reflection::InitProtoReflectionServerBuilderPlugin();
     grpc::ServerBuilder builder;
+    try
+    {
+        applyMaxConnectionAge(builder, options.maxConnectionAge, options.maxBudget);
+    }
+    catch (const std::exception &error)
+    {
+        spdlog::critical("{}", error.what());
+        return 2;
+    }
+    std::unique_ptr<HealthPort> healthPort;
+    if (!options.healthListen.empty())
+    {
+        try
+        {
+            healthPort = std::make_unique<HealthPort>(options.healthListen);
+        }
+        catch (const std::exception &error)
+        {
+            spdlog::critical("{}", error.what());
+            return 2;
+        }
+    }
+    // The health port mirrors the main server, so probes on either see the same status.
+    const auto setServing = [&](bool serving)
+    {
+        server->GetHealthCheckService()->SetServingStatus(serving);
+        if (healthPort)
+        {
+            healthPort->setServing(serving);
+        }
+    };
     int port = 0;
-    builder.AddListeningPort(options.listen, grpc::InsecureServerCredentials(), &port);
+    builder.AddListeningPort(options.listen, transport.credentials, &port);
     builder.SetMaxReceiveMessageSize(static_cast<int>(std::min<std::size_t>(options.maxMessageBytes, INT32_MAX)));
     builder.RegisterService(&service);
-    std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
+    server = builder.BuildAndStart();
     if (!server || port == 0)
     {
         spdlog::critical("cannot listen on {}", options.listen);
         return 2;
     }
-    server->GetHealthCheckService()->SetServingStatus(true);
+    setServing(true);
     const std::string grpcAddress = withPort(options.listen, port);
+    const std::string healthAddress = healthPort ? withPort(options.healthListen, healthPort->port()) : "off";
 
     // One parseable line for scripts and tests that start the server on port 0.
-    std::printf("gitstar-server listening grpc=%s metrics=%s workers=%u\n", grpcAddress.c_str(), metricsAddress.c_str(),
-                workers);
+    std::printf("gitstar-server listening grpc=%s metrics=%s workers=%u health=%s\n", grpcAddress.c_str(),
+                metricsAddress.c_str(), workers, healthAddress.c_str());
     std::fflush(stdout);
     spdlog::info(
         "start version={} grpc={} metrics={} workers={} queue_depth={} scene_cache_bytes={} max_budget={} "
-        "default_planner={}",
+        "default_planner={} transport={} token={} health={} max_connection_age={}",
         gitstar::version(), grpcAddress, metricsAddress, workers, options.queueDepth, options.sceneCacheBytes,
-        options.maxBudget, defaultPlannerName());
+        options.maxBudget, defaultPlannerName(), transport.mode, transport.tokenRequired ? "required" : "off",
+        healthAddress, options.maxConnectionAge);
 
     int signal = 0;
     sigwait(&stopSignals, &signal);
@@ -257,7 +339,7 @@ int main(int argc, char **argv)
 
     // Drain: report NOT_SERVING and refuse new plans, let running plans use the grace period, then cancel
     // what is left (each still gets its FINAL update) and stop.
-    server->GetHealthCheckService()->SetServingStatus(false);
+    setServing(false);
     service.beginDrain();
     if (!waitFor([&] { return service.activeStreams() == 0; }, std::chrono::duration<double>(options.gracePeriod)))
     {
@@ -266,6 +348,10 @@ int main(int argc, char **argv)
         waitFor([&] { return service.activeStreams() == 0; }, std::chrono::seconds(5));
     }
     server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(1));
+    if (healthPort)
+    {
+        healthPort->shutdown();
+    }
     pool.stop();
     spdlog::info("stopped");
     return 0;
