@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "ConnectionFlags.h"
 #include "gitstar/client/Client.h"
 
 namespace
@@ -162,6 +163,8 @@ int main(int argc, char **argv)
     app.require_subcommand(1);
     std::string server = "127.0.0.1:50051";
     app.add_option("--server", server, "Server address host:port")->envname("GITSTAR_SERVER")->capture_default_str();
+    gitstar::ConnectionOptions connection;
+    gitstar::cli::addConnectionFlags(app, connection);
 
     auto *info = app.add_subcommand("info", "Show the server's version, planners, heuristics, robots and problems");
     auto *health = app.add_subcommand("health", "Print SERVING or NOT_SERVING; exit 0 only when serving");
@@ -212,7 +215,17 @@ int main(int argc, char **argv)
         ->capture_default_str();
 
     CLI11_PARSE(app, argc, argv);
-    Client client(server);
+    std::unique_ptr<Client> connected;
+    try
+    {
+        connected = std::make_unique<Client>(server, connection);
+    }
+    catch (const gitstar::ConnectionError &error)
+    {
+        std::cerr << "error: " << error.what() << "\n";
+        return 2;
+    }
+    Client &client = *connected;
 
     if (*info)
     {

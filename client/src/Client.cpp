@@ -16,23 +16,31 @@ namespace gitstar
                                  std::chrono::duration_cast<std::chrono::system_clock::duration>(
                                      std::chrono::duration<double>(seconds)));
         }
-
-        std::shared_ptr<grpc::Channel> makeChannel(const std::string &address)
-        {
-            grpc::ChannelArguments arguments;
-            // Plans stream large paths back; the server bounds what it accepts, the client accepts what it asked.
-            arguments.SetMaxReceiveMessageSize(-1);
-            return grpc::CreateCustomChannel(address, grpc::InsecureChannelCredentials(), arguments);
-        }
     }  // namespace
 
-    Client::Client(const std::string &address) : Client(makeChannel(address)) {}
+    Client::Client(const std::string &address) : Client(address, ConnectionOptions()) {}
 
-    Client::Client(std::shared_ptr<grpc::Channel> channel)
-        : channel_(std::move(channel)),
+    Client::Client(const std::string &address, const ConnectionOptions &options)
+        : Client(nullptr, Connection(address, options))
+    {
+    }
+
+    Client::Client(std::shared_ptr<grpc::Channel> channel) : Client(std::move(channel), std::nullopt) {}
+
+    Client::Client(std::shared_ptr<grpc::Channel> channel, std::optional<Connection> connection)
+        : connection_(std::move(connection)),
+          channel_(connection_ ? connection_->channel() : std::move(channel)),
           stub_(v1::PlanningService::NewStub(channel_)),
           health_(grpc::health::v1::Health::NewStub(channel_))
     {
+    }
+
+    void Client::prepare(grpc::ClientContext &context) const
+    {
+        if (connection_)
+        {
+            connection_->prepare(context);
+        }
     }
 
     bool Client::waitForConnected(double timeoutSeconds)
@@ -46,6 +54,7 @@ namespace gitstar
     {
         grpc::ClientContext context;
         setDeadline(context, timeoutSeconds);
+        prepare(context);
         return stub_->GetServerInfo(&context, v1::GetServerInfoRequest(), &info);
     }
 
@@ -54,6 +63,7 @@ namespace gitstar
     {
         grpc::ClientContext context;
         setDeadline(context, timeoutSeconds);
+        prepare(context);
         grpc::health::v1::HealthCheckRequest request;
         request.set_service(service);
         grpc::health::v1::HealthCheckResponse response;
@@ -66,6 +76,7 @@ namespace gitstar
     {
         grpc::ClientContext context;
         setDeadline(context, timeoutSeconds);
+        prepare(context);
         return stub_->PutScene(&context, scene, &ref);
     }
 
@@ -73,6 +84,7 @@ namespace gitstar
     {
         grpc::ClientContext context;
         setDeadline(context, timeoutSeconds);
+        prepare(context);
         v1::GetSceneRequest request;
         request.set_id(id);
         return stub_->GetScene(&context, request, &scene);
@@ -82,6 +94,7 @@ namespace gitstar
     {
         grpc::ClientContext context;
         setDeadline(context, timeoutSeconds);
+        prepare(context);
         return stub_->ListScenes(&context, v1::ListScenesRequest(), &scenes);
     }
 
@@ -89,6 +102,7 @@ namespace gitstar
     {
         grpc::ClientContext context;
         setDeadline(context, timeoutSeconds);
+        prepare(context);
         v1::DeleteSceneRequest request;
         request.set_id(id);
         v1::DeleteSceneResponse response;
@@ -101,6 +115,7 @@ namespace gitstar
         // Without an explicit deadline, allow the budget plus generous slack for queueing and the FINAL write.
         const double budget = request.allowed_planning_time() > 0.0 ? request.allowed_planning_time() : 1.0;
         setDeadline(context, options.deadlineSeconds ? *options.deadlineSeconds : budget + 30.0);
+        prepare(context);
         auto reader = stub_->Plan(&context, request);
         v1::PlanUpdate update;
         bool cancelled = false;

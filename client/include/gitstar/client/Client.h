@@ -8,6 +8,7 @@
 #include <grpcpp/channel.h>
 #include <grpcpp/support/status.h>
 
+#include "gitstar/client/ConnectionOptions.h"
 #include "gitstar/v1/service.grpc.pb.h"
 #include "grpc/health/v1/health.grpc.pb.h"
 
@@ -20,6 +21,8 @@ namespace gitstar
     public:
         /** Connects, lazily, to host:port without TLS (the service listens on loopback by default). */
         explicit Client(const std::string &address);
+        /** Connects with TLS, mutual TLS and/or a bearer token; throws ConnectionError on a bad option. */
+        Client(const std::string &address, const ConnectionOptions &options);
         explicit Client(std::shared_ptr<grpc::Channel> channel);
 
         /** Waits until the channel is connected; false on timeout. */
@@ -57,6 +60,10 @@ namespace gitstar
         const std::shared_ptr<grpc::Channel> &channel() const { return channel_; }
 
     private:
+        Client(std::shared_ptr<grpc::Channel> channel, std::optional<Connection> connection);
+        void prepare(grpc::ClientContext &context) const;
+
+        std::optional<Connection> connection_;
         std::shared_ptr<grpc::Channel> channel_;
         std::unique_ptr<v1::PlanningService::Stub> stub_;
         std::unique_ptr<grpc::health::v1::Health::Stub> health_;
