@@ -4,7 +4,8 @@
 There is no cluster or schema validator offline, so this checks the rules our own server imposes:
   - every flag given to gitstar-server (Deployment args, compose command, ConfigMap keys) is one it accepts;
   - gRPC probe ports, container ports, Service target ports and the metrics annotation agree with the
-    --listen and --metrics-listen flags;
+    --listen, --health-listen and --metrics-listen flags; with TLS on --listen, probes use the plaintext
+    --health-listen port (kubelet grpc probes cannot do TLS);
   - Guaranteed QoS: limits present and equal to requests, whole CPUs;
   - --workers comes from limits.cpu through the Downward API;
   - the pod and container securityContext (non-root, read-only root, no privilege escalation, no capabilities);
@@ -272,14 +273,24 @@ def check_fleet(failures, overlay, docs, flags, metrics, defaults):
                    f"container port grpc ({named_ports.get('grpc')}) != --listen port {grpc_port}")
     failures.check(named_ports.get("metrics") == metrics_port, where,
                    f"container port metrics ({named_ports.get('metrics')}) != --metrics-listen port {metrics_port}")
+    # Kubelet grpc probes speak plaintext without a token, so under TLS they need the separate health port.
+    tls = "tls-cert" in settings
+    probe_port = grpc_port
+    if "health-listen" in settings:
+        probe_port = port_of(settings["health-listen"])
+        failures.check(named_ports.get("health") == probe_port, where,
+                       f"container port health ({named_ports.get('health')}) != --health-listen port {probe_port}")
+    else:
+        failures.check(not tls, where, "with --tls-cert the grpc probes need a plaintext --health-listen port")
     for probe_name in ("startupProbe", "readinessProbe", "livenessProbe"):
         probe = server.get(probe_name)
         if not failures.check(probe is not None, where, f"{probe_name} missing"):
             continue
         grpc = probe.get("grpc")
         if failures.check(grpc is not None, where, f"{probe_name} must be a grpc probe on the health service"):
-            failures.check(grpc.get("port") == grpc_port, where,
-                           f"{probe_name} port {grpc.get('port')} != --listen port {grpc_port}")
+            failures.check(grpc.get("port") == probe_port, where,
+                           f"{probe_name} port {grpc.get('port')} != the health port {probe_port} "
+                           f"(--health-listen, else --listen)")
             failures.check(grpc.get("service", "") == "", where, f"{probe_name} must ask for the server as a whole")
     startup = server.get("startupProbe") or {}
     failures.check(startup.get("periodSeconds", 10) * startup.get("failureThreshold", 3) >= 30, where,
@@ -448,7 +459,11 @@ def self_test(rendered, compose, prometheus, flags, metrics, defaults):
         return by_kind(docs, "Deployment")[0]["spec"]["template"]["spec"]
 
     mutations = {
-        "probe port": lambda r, c: server_of(r["dev"])["readinessProbe"]["grpc"].update(port=50052),
+        "probe port": lambda r, c: server_of(r["dev"])["readinessProbe"]["grpc"].update(port=50099),
+        "probe on the tls port": lambda r, c: [server_of(r["dev"])[p]["grpc"].update(port=50051) for p in
+                                               ("startupProbe", "readinessProbe", "livenessProbe")],
+        "no health port under tls": lambda r, c: server_of(r["dev"]).update(
+            args=[a for a in server_of(r["dev"])["args"] if not str(a).startswith("--health-listen")]),
         "missing limits": lambda r, c: server_of(r["production"])["resources"].pop("limits"),
         "fractional cpu": lambda r, c: [server_of(r["dev"])["resources"][k].update(cpu="1500m")
                                         for k in ("limits", "requests")],
