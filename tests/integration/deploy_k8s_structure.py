@@ -282,6 +282,16 @@ def check_fleet(failures, overlay, docs, flags, metrics, defaults):
                        f"container port health ({named_ports.get('health')}) != --health-listen port {probe_port}")
     else:
         failures.check(not tls, where, "with --tls-cert the grpc probes need a plaintext --health-listen port")
+    # Key material comes from Secrets mounted read-only, never from the image or a ConfigMap.
+    for flag in ("tls-cert", "tls-key", "tls-client-ca", "token-file"):
+        if flag not in settings:
+            continue
+        directory = os.path.dirname(settings[flag])
+        mount = mounts.get(directory)
+        if failures.check(mount is not None, where, f"--{flag}: nothing is mounted at {directory}"):
+            failures.check("secret" in volumes.get(mount["name"], {}), where,
+                           f"--{flag}: {directory} must be a Secret volume")
+            failures.check(mount.get("readOnly") is True, where, f"--{flag}: mount {directory} readOnly")
     for probe_name in ("startupProbe", "readinessProbe", "livenessProbe"):
         probe = server.get(probe_name)
         if not failures.check(probe is not None, where, f"{probe_name} missing"):
@@ -462,6 +472,10 @@ def self_test(rendered, compose, prometheus, flags, metrics, defaults):
         "probe port": lambda r, c: server_of(r["dev"])["readinessProbe"]["grpc"].update(port=50099),
         "probe on the tls port": lambda r, c: [server_of(r["dev"])[p]["grpc"].update(port=50051) for p in
                                                ("startupProbe", "readinessProbe", "livenessProbe")],
+        "tls key from a configmap": lambda r, c: server_of(r["dev"])["args"].append(
+            "--tls-key=/etc/gitstar/tls.key"),
+        "writable secret mount": lambda r, c: [m.update(readOnly=False) for m in server_of(r["dev"])["volumeMounts"]
+                                               if m["mountPath"] == "/etc/gitstar-token"],
         "no health port under tls": lambda r, c: server_of(r["dev"]).update(
             args=[a for a in server_of(r["dev"])["args"] if not str(a).startswith("--health-listen")]),
         "missing limits": lambda r, c: server_of(r["production"])["resources"].pop("limits"),
