@@ -7,7 +7,11 @@ Plans on a built-in problem and prints every streamed improvement, then the fina
     PYTHONPATH=build/python /usr/bin/python3 build/python/gitstar_client.py --server 127.0.0.1:50051 \
         --problem dividing_walls --dim 4 --time 1
 
-Exit status: 0 if the FINAL update says SUCCESS, 3 for another result code, 1 for a gRPC error.
+With TLS (--tls-ca), mutual TLS (--tls-cert, --tls-key) and a bearer token (--token-file), as the C++ CLI
+takes them; see docs/deploy.md §6.
+
+Exit status: 0 if the FINAL update says SUCCESS, 3 for another result code, 1 for a gRPC error, 2 for an
+unreadable file.
 """
 import argparse
 import json
@@ -16,6 +20,27 @@ import sys
 import grpc
 
 from gitstar.v1 import planning_pb2, service_pb2, service_pb2_grpc
+
+
+def read_bytes(path):
+    with open(path, "rb") as source:
+        return source.read()
+
+
+def open_channel(args):
+    """The channel, plus per-call metadata for the token where the channel cannot carry it."""
+    token = read_bytes(args.token_file).decode().rstrip() if args.token_file else ""
+    if not (args.tls_ca or args.tls_cert):
+        # gRPC refuses call credentials on a plaintext channel, so the token travels with each call.
+        return grpc.insecure_channel(args.server), ([("authorization", f"Bearer {token}")] if token else None)
+    credentials = grpc.ssl_channel_credentials(
+        root_certificates=read_bytes(args.tls_ca) if args.tls_ca else None,
+        private_key=read_bytes(args.tls_key) if args.tls_key else None,
+        certificate_chain=read_bytes(args.tls_cert) if args.tls_cert else None)
+    if token:
+        credentials = grpc.composite_channel_credentials(credentials, grpc.access_token_call_credentials(token))
+    options = [("grpc.ssl_target_name_override", args.tls_server_name)] if args.tls_server_name else []
+    return grpc.secure_channel(args.server, credentials, options=options), None
 
 
 def main() -> int:
@@ -29,13 +54,23 @@ def main() -> int:
     parser.add_argument("--request-id", default="python-example")
     parser.add_argument("--info", action="store_true", help="print GetServerInfo and exit")
     parser.add_argument("--json", action="store_true", help="one JSON object per update")
+    parser.add_argument("--tls-ca", help="PEM CA bundle to verify the server with; turns TLS on")
+    parser.add_argument("--tls-cert", help="PEM client certificate, for mutual TLS")
+    parser.add_argument("--tls-key", help="PEM private key of --tls-cert")
+    parser.add_argument("--tls-server-name", help="name the server certificate must carry, if not the host")
+    parser.add_argument("--token-file", help="file holding the bearer token the server requires")
     args = parser.parse_args()
 
-    with grpc.insecure_channel(args.server) as channel:
+    try:
+        channel, metadata = open_channel(args)
+    except OSError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    with channel:
         stub = service_pb2_grpc.PlanningServiceStub(channel)
         try:
             if args.info:
-                info = stub.GetServerInfo(service_pb2.GetServerInfoRequest(), timeout=10)
+                info = stub.GetServerInfo(service_pb2.GetServerInfoRequest(), timeout=10, metadata=metadata)
                 print(f"version {info.version}, default planner {info.default_planner}, "
                       f"planners {', '.join(info.planners)}, workers {info.workers}")
                 return 0
@@ -47,7 +82,7 @@ def main() -> int:
                 allowed_planning_time=args.time,
             )
             final = None
-            for update in stub.Plan(request, timeout=args.time + 30):
+            for update in stub.Plan(request, timeout=args.time + 30, metadata=metadata):
                 kind = planning_pb2.UpdateKind.Name(update.kind)
                 code = planning_pb2.ResultCode.Name(update.code)
                 if args.json:

@@ -124,3 +124,33 @@ TEST(ServiceTokenFile, EmptyOrMissingTokenFileStopsTheStart)
     EXPECT_EQ(routable.process().wait(30.0), 2);
     EXPECT_TRUE(routable.logContains("--token-file over plaintext needs a loopback --listen")) << routable.log();
 }
+
+TEST(ServiceTokenPython, PythonClientPlansWithMutualTlsAndToken)
+{
+    const std::string pythonDir = std::string(GITSTAR_BINARY_DIR) + "/python";
+    if (access("/usr/bin/python3", X_OK) != 0 || access((pythonDir + "/gitstar_client.py").c_str(), R_OK) != 0)
+    {
+        GTEST_SKIP() << "no /usr/bin/python3 or no generated Python client in " << pythonDir;
+    }
+    TestCertificates certificates;
+    ASSERT_TRUE(certificates.ok());
+    auto flags = tlsFlags(certificates);
+    flags.insert(flags.end(),
+                 {"--tls-client-ca", certificates.path("ca.crt"), "--token-file", certificates.path("token")});
+    Server server(flags);
+    ASSERT_TRUE(server.started()) << server.log();
+    const std::string base = "PYTHONPATH=" + pythonDir + " timeout 60 /usr/bin/python3 " + pythonDir +
+                             "/gitstar_client.py --server " + server.address() + " --tls-ca " +
+                             certificates.path("ca.crt") + " --tls-cert " + certificates.path("client.crt") +
+                             " --tls-key " + certificates.path("client.key");
+    const std::string planned =
+        servicetest::runCommand(base + " --token-file " + certificates.path("token") +
+                                " --problem dividing_walls --dim 4 --time 0.5 --planner rrtconnect --json 2>&1; "
+                                "echo exit=$?");
+    EXPECT_NE(planned.find("\"kind\": \"FINAL\""), std::string::npos) << planned;
+    EXPECT_NE(planned.find("exit=0"), std::string::npos) << planned;
+    const std::string refused = servicetest::runCommand(base + " --token-file " + certificates.path("wrong-token") +
+                                                        " --info 2>&1; echo exit=$?");
+    EXPECT_NE(refused.find("UNAUTHENTICATED: invalid bearer token"), std::string::npos) << refused;
+    EXPECT_NE(refused.find("exit=1"), std::string::npos) << refused;
+}
