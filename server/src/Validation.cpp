@@ -526,6 +526,16 @@ namespace gitstar
             {
                 return invalidField("min_update_interval", "must be a finite number of seconds >= 0");
             }
+            for (auto [value, name] :
+                 {std::pair<double, const char *>{request.trajectory().velocity_scaling(), "velocity_scaling"},
+                  {request.trajectory().acceleration_scaling(), "acceleration_scaling"}})
+            {
+                // 0 is proto3's unset value and means full speed; anything else must be a fraction of the limit.
+                if (!finite(value) || value < 0.0 || value > 1.0)
+                {
+                    return invalidField(std::string("trajectory.") + name, "must be in (0, 1], or 0 for 1.0");
+                }
+            }
             return grpc::Status::OK;
         }
 

@@ -68,6 +68,27 @@ TEST(ServiceValidation, NaNAndInfinityNameTheirField)
     expectInvalid(request, "min_update_interval");
 }
 
+TEST(ServiceValidation, TrajectoryScalingIsAFractionOfTheLimitsOrUnset)
+{
+    RequestLimits limits;
+    auto request = validPointRequest();
+    request.mutable_trajectory()->set_velocity_scaling(0.25);
+    request.mutable_trajectory()->set_acceleration_scaling(1.0);
+    EXPECT_TRUE(validatePlanRequest(request, limits).ok());
+    request.mutable_trajectory()->set_velocity_scaling(0.0);  // unset: full speed
+    EXPECT_TRUE(validatePlanRequest(request, limits).ok());
+
+    for (const double bad : {std::nan(""), -0.5, 1.0000001, std::numeric_limits<double>::infinity()})
+    {
+        request = validPointRequest();
+        request.mutable_trajectory()->set_velocity_scaling(bad);
+        expectInvalid(request, "trajectory.velocity_scaling");
+        request = validPointRequest();
+        request.mutable_trajectory()->set_acceleration_scaling(bad);
+        expectInvalid(request, "trajectory.acceleration_scaling");
+    }
+}
+
 TEST(ServiceValidation, WrongDimension)
 {
     auto request = validPointRequest();
