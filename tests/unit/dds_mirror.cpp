@@ -175,7 +175,9 @@ TEST(DdsMirror, BadTimingIsCountedNotThrown)
     DdsMirror mirror(testOptions());
     UpdateRecord update = makeUpdate(1, UpdateKind::Final, 1.0);
     update.timing->scaling.velocity = 1.5;
-    EXPECT_NO_THROW(mirror.publish(update));
+    std::uint32_t failures = 0;
+    EXPECT_NO_THROW(failures = mirror.publish(update));
+    EXPECT_EQ(failures, 1u) << "the caller learns of the failure too (it counts it in Prometheus)";
     EXPECT_EQ(mirror.publishErrors(), 1u);
     EXPECT_NE(mirror.lastError().find("velocity_scaling"), std::string::npos) << mirror.lastError();
     // The update itself still went out.
@@ -183,8 +185,9 @@ TEST(DdsMirror, BadTimingIsCountedNotThrown)
 
     UpdateRecord mismatched = makeUpdate(2, UpdateKind::Final, 1.0);
     mismatched.jointNames.push_back("j3");
-    mirror.publish(mismatched);
+    EXPECT_EQ(mirror.publish(mismatched), 1u);
     EXPECT_EQ(mirror.publishErrors(), 2u);
+    EXPECT_EQ(mirror.publish(makeUpdate(3, UpdateKind::Improved, 0.5)), 0u);
     EXPECT_NE(mirror.lastError().find("3 joint names"), std::string::npos) << mirror.lastError();
 }
 

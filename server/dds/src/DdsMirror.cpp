@@ -83,16 +83,16 @@ namespace gitstar
                 }
             }
 
-            void account(dds_return_t rc, const char *what)
+            /** Returns 1 if the write failed, 0 if it went out, so that callers can sum their failures. */
+            std::uint32_t account(dds_return_t rc, const char *what)
             {
                 if (rc < 0)
                 {
                     fail(std::string(what) + ": " + describeReturnCode(rc));
+                    return 1;
                 }
-                else
-                {
-                    published.fetch_add(1, std::memory_order_relaxed);
-                }
+                published.fetch_add(1, std::memory_order_relaxed);
+                return 0;
             }
 
             bool wantsTrajectory(const UpdateRecord &update) const
@@ -104,11 +104,11 @@ namespace gitstar
                 return update.kind == UpdateKind::Final || update.publishTrajectoryForImprovements;
             }
 
-            void publishUpdate(const UpdateRecord &update)
+            std::uint32_t publishUpdate(const UpdateRecord &update)
             {
                 const PlanUpdateView view(update, wallClockNanoseconds());
                 std::lock_guard<std::mutex> lock(updatesMutex);
-                account(updatesWriter.write(view.sample()), "publish plan update");
+                std::uint32_t failures = account(updatesWriter.write(view.sample()), "publish plan update");
                 if (const std::optional<std::string> old = updatePlans.touch(update.requestId))
                 {
                     UpdateRecord key;
@@ -118,11 +118,13 @@ namespace gitstar
                     if (rc < 0)
                     {
                         fail("unregister plan update instance: " + describeReturnCode(rc));
+                        ++failures;
                     }
                 }
+                return failures;
             }
 
-            void publishTrajectory(const UpdateRecord &update)
+            std::uint32_t publishTrajectory(const UpdateRecord &update)
             {
                 const TrajectoryTiming &limits = *update.timing;
                 if (update.jointNames.size() != limits.limits.maxVelocity.size())
@@ -136,18 +138,19 @@ namespace gitstar
                 const JointTrajectoryView view(trajectory, update.jointNames, options.frameId);
                 std::lock_guard<std::mutex> lock(trajectoryMutex);
                 const dds_return_t rc = trajectoryWriter->write(view.sample());
-                account(rc, "publish joint trajectory");
-                if (rc >= 0)
+                if (account(rc, "publish joint trajectory") != 0)
                 {
-                    trajectories.fetch_add(1, std::memory_order_relaxed);
+                    return 1;
                 }
+                trajectories.fetch_add(1, std::memory_order_relaxed);
+                return 0;
             }
 
-            void publishStatus(const StatusRecord &status)
+            std::uint32_t publishStatus(const StatusRecord &status)
             {
                 const PlanStatusView view(status, wallClockNanoseconds());
                 std::lock_guard<std::mutex> lock(statusMutex);
-                account(statusWriter.write(view.sample()), "publish plan status");
+                std::uint32_t failures = account(statusWriter.write(view.sample()), "publish plan status");
                 if (const std::optional<std::string> old = statusPlans.touch(status.requestId))
                 {
                     StatusRecord key;
@@ -157,8 +160,10 @@ namespace gitstar
                     if (rc < 0)
                     {
                         fail("unregister plan status instance: " + describeReturnCode(rc));
+                        ++failures;
                     }
                 }
+                return failures;
             }
 
             const Writer *writerFor(MirrorTopic topic) const
@@ -202,42 +207,48 @@ namespace gitstar
 
         DdsMirror::~DdsMirror() = default;
 
-        void DdsMirror::publish(const UpdateRecord &update) noexcept
+        std::uint32_t DdsMirror::publish(const UpdateRecord &update) noexcept
         {
+            std::uint32_t failures = 0;
             try
             {
-                impl_->publishUpdate(update);
+                failures += impl_->publishUpdate(update);
             }
             catch (const std::exception &e)
             {
                 impl_->fail(std::string("publish plan update: ") + e.what());
+                ++failures;
             }
             catch (...)
             {
                 impl_->fail("publish plan update: unknown error");
+                ++failures;
             }
             try
             {
                 if (impl_->wantsTrajectory(update))
                 {
-                    impl_->publishTrajectory(update);
+                    failures += impl_->publishTrajectory(update);
                 }
             }
             catch (const std::exception &e)
             {
                 impl_->fail(std::string("publish joint trajectory: ") + e.what());
+                ++failures;
             }
             catch (...)
             {
                 impl_->fail("publish joint trajectory: unknown error");
+                ++failures;
             }
+            return failures;
         }
 
-        void DdsMirror::publishStatus(const StatusRecord &status) noexcept
+        std::uint32_t DdsMirror::publishStatus(const StatusRecord &status) noexcept
         {
             try
             {
-                impl_->publishStatus(status);
+                return impl_->publishStatus(status);
             }
             catch (const std::exception &e)
             {
@@ -247,6 +258,7 @@ namespace gitstar
             {
                 impl_->fail("publish plan status: unknown error");
             }
+            return 1;
         }
 
         std::uint64_t DdsMirror::samplesPublished() const noexcept

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gitstar/dds/MirrorOptions.h"
+#include "gitstar/dds/PlanMirror.h"
 #include "gitstar/dds/UpdateRecord.h"
 
 namespace gitstar
@@ -33,22 +34,22 @@ namespace gitstar
             writer per topic, each guarded by its own mutex: the samples of one plan then leave in call order,
             and a worker publishing a trajectory does not hold up status updates. Building samples and timing
             the trajectory happen outside the locks. */
-        class DdsMirror
+        class DdsMirror : public PlanMirror
         {
         public:
             /** Creates the participant, topics and writers. Throws DdsError (with dds_strretcode text) when DDS
                 cannot start, so that a misconfigured server fails at start-up with a clear message. */
             explicit DdsMirror(MirrorOptions options);
-            ~DdsMirror();
+            ~DdsMirror() override;
             DdsMirror(const DdsMirror &) = delete;
             DdsMirror &operator=(const DdsMirror &) = delete;
 
             /** Publishes one update (and its trajectory, see above). Never throws: a failure is counted in
-                publishErrors() and remembered in lastError(), and the plan carries on. */
-            void publish(const UpdateRecord &update) noexcept;
+                publishErrors(), remembered in lastError() and returned, and the plan carries on. */
+            std::uint32_t publish(const UpdateRecord &update) noexcept override;
 
             /** Publishes the latest state of a plan. Never throws; failures are counted like publish()'s. */
-            void publishStatus(const StatusRecord &status) noexcept;
+            std::uint32_t publishStatus(const StatusRecord &status) noexcept override;
 
             /** Samples written successfully, over all topics (for gitstar_dds_samples_published_total). */
             std::uint64_t samplesPublished() const noexcept;
@@ -60,7 +61,7 @@ namespace gitstar
             std::uint64_t trajectoriesPublished() const noexcept;
 
             /** Text of the most recent failure, empty if none. */
-            std::string lastError() const;
+            std::string lastError() const override;
 
             /** Waits until at least count readers match the topic's writer; true if they do in time. */
             bool waitForSubscribers(MirrorTopic topic, std::uint32_t count, std::chrono::milliseconds timeout) const;
