@@ -26,6 +26,7 @@ idlc_generate(TARGET gitstar_dds_types
 add_library(gitstar_dds STATIC
   src/CommandLine.cpp
   src/DdsEcho.cpp
+  src/DdsEchoUntilInterrupted.cpp
   src/DdsError.cpp
   src/DdsMirror.cpp
   src/Entity.cpp

@@ -1,21 +1,8 @@
-// gitstar-dds-echo: prints what arrives on a gitstar DDS topic. The same subscriber backs `gitstar dds-echo`;
-// this stand-alone binary lets tests run it as a separate process.
-#include <atomic>
-#include <csignal>
+// gitstar-dds-echo: prints what arrives on a gitstar DDS topic. It is the same subscriber as `gitstar dds-echo`
+// (both are thin front ends of runDdsEcho), kept as a binary of its own for hosts that have no gRPC client.
 #include <iostream>
 
 #include "gitstar/dds/CommandLine.h"
-
-namespace
-{
-    // A signal handler may only touch lock-free atomics; the echo loop polls this one.
-    std::atomic<bool> stopRequested{false};
-
-    void requestStop(int)
-    {
-        stopRequested.store(true);
-    }
-}  // namespace
 
 int main(int argc, char **argv)
 {
@@ -25,9 +12,5 @@ int main(int argc, char **argv)
         "joint trajectory). Configure Cyclone with CYCLONEDDS_URI as for the server."};
     gitstar::dds::addEchoOptions(app, options);
     CLI11_PARSE(app, argc, argv);
-
-    std::signal(SIGINT, requestStop);
-    std::signal(SIGTERM, requestStop);
-    options.stop = &stopRequested;
-    return gitstar::dds::runDdsEcho(options, std::cout);
+    return gitstar::dds::runDdsEchoUntilInterrupted(options, std::cout);
 }

@@ -37,5 +37,9 @@ namespace gitstar
             matched, it says so on std::cerr ("dds-echo: matched 1 writer(s) on <topic>"): a VOLATILE reader
             receives only what is written after that. */
         int runDdsEcho(const EchoOptions &options, std::ostream &out);
+
+        /** runDdsEcho for a command-line tool: SIGINT and SIGTERM stop it cleanly (exit 0), replacing any
+            options.stop. Used by gitstar-dds-echo and `gitstar dds-echo` alike. */
+        int runDdsEchoUntilInterrupted(EchoOptions options, std::ostream &out);
     }  // namespace dds
 }  // namespace gitstar
