@@ -95,6 +95,11 @@ namespace gitstar
                                    .Help("State validity checks made by planners")
                                    .Register(*registry_)
                                    .Add({})),
+              ddsPublishErrors_(prometheus::BuildCounter()
+                                    .Name("gitstar_dds_publish_errors_total")
+                                    .Help("DDS samples (updates, trajectories, status) that could not be written")
+                                    .Register(*registry_)
+                                    .Add({})),
               inflight_(prometheus::BuildGauge()
                             .Name("gitstar_inflight_plans")
                             .Help("Plans being planned now")

@@ -26,6 +26,7 @@
 #ifdef GITSTAR_HAVE_DDS
 #include "gitstar/dds/CommandLine.h"
 #include "gitstar/dds/DdsMirror.h"
+#include "gitstar/server/PlanMirrorBridge.h"
 #endif
 
 namespace
@@ -184,58 +185,37 @@ int main(int argc, char **argv)
     sigaddset(&stopSignals, SIGINT);
     pthread_sigmask(SIG_BLOCK, &stopSignals, nullptr);
 
+    const unsigned int workers = options.workers != 0 ? options.workers : availableCpus();
+    SceneCache cache(options.sceneCacheBytes);
+    Metrics metrics([&cache] { return cache.statistics(); });
+    metrics.setWorkers(workers);
+
     PlanRunner::UpdateObserver mirrorUpdates;
 #ifdef GITSTAR_HAVE_DDS
     // Before anything else in the process creates a DDS participant (startMirror sets CYCLONEDDS_URI).
     std::unique_ptr<gitstar::dds::DdsMirror> mirror;
+    std::unique_ptr<PlanMirrorBridge> mirrorBridge;
     try
     {
         mirror = gitstar::dds::startMirror(ddsFlags);
+        if (mirror)
+        {
+            mirrorBridge = std::make_unique<PlanMirrorBridge>(*mirror, metrics, builtinRobotLimits());
+        }
     }
     catch (const std::exception &error)
     {
         spdlog::critical("cannot start the DDS mirror: {}", error.what());
         return 2;
     }
-    if (mirror)
+    if (mirrorBridge)
     {
-        mirrorUpdates = [&mirror](const PlanJob &job, const gitstar::v1::PlanUpdate &update)
-        {
-            gitstar::dds::UpdateRecord record;
-            record.requestId = job.request.request_id();
-            record.sequence = static_cast<std::uint32_t>(update.sequence());
-            const bool isFinal = update.kind() == gitstar::v1::FINAL;
-            record.kind = isFinal ? gitstar::dds::UpdateKind::Final : gitstar::dds::UpdateKind::Improved;
-            record.resultCode = isFinal ? gitstar::v1::ResultCode_Name(update.code()) : "";
-            record.cost = update.cost();
-            record.elapsedSeconds = update.elapsed();
-            record.jointNames.assign(update.path().joint_names().begin(), update.path().joint_names().end());
-            for (const auto &waypoint : update.path().waypoints())
-            {
-                record.waypoints.emplace_back(waypoint.positions().begin(), waypoint.positions().end());
-            }
-            mirror->publish(record);
-            gitstar::dds::StatusRecord status;
-            status.requestId = record.requestId;
-            status.state = !isFinal                                  ? gitstar::dds::PlanState::Running
-                           : update.code() == gitstar::v1::SUCCESS   ? gitstar::dds::PlanState::Succeeded
-                           : update.code() == gitstar::v1::CANCELLED ? gitstar::dds::PlanState::Cancelled
-                                                                     : gitstar::dds::PlanState::Failed;
-            status.resultCode = record.resultCode;
-            status.planner = update.planner_id();
-            status.updates = record.sequence;
-            status.bestCost = update.cost();
-            status.elapsedSeconds = update.elapsed();
-            mirror->publishStatus(status);
-        };
+        mirrorUpdates = [bridge = mirrorBridge.get()](const PlanJob &job, const gitstar::v1::PlanUpdate &update)
+        { bridge->onUpdate(job, update); };
         spdlog::info("dds mirror on domain {}", ddsFlags.options.domainId);
     }
 #endif
 
-    const unsigned int workers = options.workers != 0 ? options.workers : availableCpus();
-    SceneCache cache(options.sceneCacheBytes);
-    Metrics metrics([&cache] { return cache.statistics(); });
-    metrics.setWorkers(workers);
     WorkerPool pool(
         workers, options.queueDepth,
         [&metrics, &mirrorUpdates](unsigned int index)

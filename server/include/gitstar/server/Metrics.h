@@ -38,6 +38,9 @@ namespace gitstar
             void observeTimeToFirstSolution(double seconds) { timeToFirst_.Observe(seconds); }
             void countUpdatesStreamed(double updates) { updatesStreamed_.Increment(updates); }
             void countCollisionChecks(double checks) { collisionChecks_.Increment(checks); }
+            /** DDS samples the mirror could not write at run time (the plans themselves were unaffected). */
+            void countDdsPublishErrors(double failures) { ddsPublishErrors_.Increment(failures); }
+            double ddsPublishErrors() const { return ddsPublishErrors_.Value(); }
 
             void setInflight(double plans) { inflight_.Set(plans); }
             void setQueueDepth(double queued) { queueDepth_.Set(queued); }
@@ -54,6 +57,7 @@ namespace gitstar
             prometheus::Histogram &timeToFirst_;
             prometheus::Counter &updatesStreamed_;
             prometheus::Counter &collisionChecks_;
+            prometheus::Counter &ddsPublishErrors_;
             prometheus::Gauge &inflight_;
             prometheus::Gauge &queueDepth_;
             prometheus::Gauge &workers_;

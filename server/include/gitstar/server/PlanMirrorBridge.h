@@ -1,0 +1,54 @@
+#pragma once
+// Only with the DDS mirror (GITSTAR_HAVE_DDS); the server builds without it.
+#ifdef GITSTAR_HAVE_DDS
+
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gitstar/dds/PlanMirror.h"
+#include "gitstar/planner/timing/RobotJointLimits.h"
+#include "gitstar/server/Metrics.h"
+#include "gitstar/server/PlanSession.h"
+
+namespace gitstar
+{
+    namespace server
+    {
+        /** Hands every update a plan streams over gRPC to a PlanMirror, as plain records: the update itself,
+            the plan's status, and (for robots whose limits the server knows) the limits and the request's
+            trajectory options that turn the path into a timed trajectory. A run-time mirror failure is logged
+            and counted in gitstar_dds_publish_errors_total; it never reaches the plan. */
+        class PlanMirrorBridge
+        {
+        public:
+            /** robotLimits: velocity and acceleration limits by joint name (URDF values merged with overrides);
+                a plan whose joints are not all in it gets no trajectory. */
+            PlanMirrorBridge(dds::PlanMirror &mirror, Metrics &metrics, timing::JointLimitTable robotLimits);
+
+            /** The PlanRunner observer: called on the planner thread after the update went to the stream. */
+            void onUpdate(const PlanJob &job, const v1::PlanUpdate &update) noexcept;
+
+            /** Limits and scaling for a plan over these joints, or nothing when a joint has no known limits.
+                Scaling factors of 0 (unset) mean 1.0. */
+            std::optional<dds::TrajectoryTiming> timingFor(const std::vector<std::string> &jointNames,
+                                                           const v1::TrajectoryOptions &options) const;
+
+        private:
+            void countFailures(std::uint32_t failures) noexcept;
+
+            dds::PlanMirror &mirror_;
+            Metrics &metrics_;
+            timing::JointLimitTable robotLimits_;
+            std::atomic<std::uint64_t> failures_{0};
+        };
+
+        /** The limits of the robots built into the server: the built-in arm's URDF velocity limits with its
+            acceleration limits as overrides. */
+        timing::JointLimitTable builtinRobotLimits();
+    }  // namespace server
+}  // namespace gitstar
+
+#endif  // GITSTAR_HAVE_DDS

@@ -1,0 +1,159 @@
+#include "gitstar/server/PlanMirrorBridge.h"
+
+#ifdef GITSTAR_HAVE_DDS
+
+#include <cmath>
+
+#include <spdlog/spdlog.h>
+
+#include "gitstar/planner/robot/BuiltinArm.h"
+
+namespace gitstar
+{
+    namespace server
+    {
+        namespace
+        {
+            double scalingOrDefault(double factor)
+            {
+                return factor == 0.0 ? 1.0 : factor;
+            }
+
+            bool usable(const timing::NamedJointLimit &limit)
+            {
+                return std::isfinite(limit.maxVelocity) && limit.maxVelocity > 0.0 &&
+                       std::isfinite(limit.maxAcceleration) && limit.maxAcceleration > 0.0;
+            }
+
+            dds::PlanState stateOf(const v1::PlanUpdate &update)
+            {
+                if (update.kind() != v1::FINAL)
+                {
+                    return dds::PlanState::Running;
+                }
+                switch (update.code())
+                {
+                    case v1::SUCCESS:
+                        return dds::PlanState::Succeeded;
+                    case v1::CANCELLED:
+                        return dds::PlanState::Cancelled;
+                    default:
+                        return dds::PlanState::Failed;
+                }
+            }
+        }  // namespace
+
+        PlanMirrorBridge::PlanMirrorBridge(dds::PlanMirror &mirror, Metrics &metrics,
+                                           timing::JointLimitTable robotLimits)
+            : mirror_(mirror), metrics_(metrics), robotLimits_(std::move(robotLimits))
+        {
+        }
+
+        std::optional<dds::TrajectoryTiming> PlanMirrorBridge::timingFor(const std::vector<std::string> &jointNames,
+                                                                         const v1::TrajectoryOptions &options) const
+        {
+            if (jointNames.empty())
+            {
+                return std::nullopt;
+            }
+            dds::TrajectoryTiming timing;
+            for (const std::string &name : jointNames)
+            {
+                const auto it = robotLimits_.find(name);
+                // Point robots and benchmark problems have no physical limits: no trajectory, and no error.
+                if (it == robotLimits_.end() || !usable(it->second))
+                {
+                    return std::nullopt;
+                }
+                timing.limits.maxVelocity.push_back(it->second.maxVelocity);
+                timing.limits.maxAcceleration.push_back(it->second.maxAcceleration);
+            }
+            timing.scaling.velocity = scalingOrDefault(options.velocity_scaling());
+            timing.scaling.acceleration = scalingOrDefault(options.acceleration_scaling());
+            return timing;
+        }
+
+        void PlanMirrorBridge::onUpdate(const PlanJob &job, const v1::PlanUpdate &update) noexcept
+        {
+            try
+            {
+                dds::UpdateRecord record;
+                record.requestId = job.request.request_id();
+                record.sequence = static_cast<std::uint32_t>(update.sequence());
+                const bool isFinal = update.kind() == v1::FINAL;
+                record.kind = isFinal ? dds::UpdateKind::Final : dds::UpdateKind::Improved;
+                record.resultCode = isFinal ? v1::ResultCode_Name(update.code()) : "";
+                record.cost = update.cost();
+                record.elapsedSeconds = update.elapsed();
+                record.jointNames.assign(update.path().joint_names().begin(), update.path().joint_names().end());
+                record.waypoints.reserve(static_cast<std::size_t>(update.path().waypoints_size()));
+                for (const auto &waypoint : update.path().waypoints())
+                {
+                    record.waypoints.emplace_back(waypoint.positions().begin(), waypoint.positions().end());
+                }
+                record.timing = timingFor(record.jointNames, job.request.trajectory());
+                record.publishTrajectoryForImprovements = job.request.trajectory().publish_improvements();
+                countFailures(mirror_.publish(record));
+
+                dds::StatusRecord status;
+                status.requestId = record.requestId;
+                status.state = stateOf(update);
+                status.resultCode = record.resultCode;
+                status.planner = update.planner_id();
+                status.updates = record.sequence;
+                status.bestCost = update.cost();
+                status.elapsedSeconds = update.elapsed();
+                countFailures(mirror_.publishStatus(status));
+            }
+            catch (const std::exception &error)
+            {
+                // Only allocation can fail here; the plan must not notice.
+                spdlog::warn("dds mirror request_id={} skipped an update: {}", job.request.request_id(), error.what());
+                countFailures(1);
+            }
+        }
+
+        void PlanMirrorBridge::countFailures(std::uint32_t failures) noexcept
+        {
+            if (failures == 0)
+            {
+                return;
+            }
+            metrics_.countDdsPublishErrors(failures);
+            const std::uint64_t before = failures_.fetch_add(failures);
+            // A controller that stops acknowledging makes every write fail; log the first and then every 100th.
+            if (before == 0 || before / 100 != (before + failures) / 100)
+            {
+                try
+                {
+                    spdlog::warn("dds publish failed ({} so far, the plans carry on): {}", before + failures,
+                                 mirror_.lastError());
+                }
+                catch (...)
+                {
+                    // Logging is best effort; the counter is the record.
+                }
+            }
+        }
+
+        timing::JointLimitTable builtinRobotLimits()
+        {
+            timing::JointLimitTable limits = timing::readUrdfJointLimits(robot::builtinArmUrdf());
+            for (const auto &[name, extra] : timing::builtinArmAccelerationLimits())
+            {
+                timing::NamedJointLimit &limit = limits[name];
+                if (extra.maxVelocity > 0.0)
+                {
+                    limit.maxVelocity = extra.maxVelocity;
+                }
+                if (extra.maxAcceleration > 0.0)
+                {
+                    limit.maxAcceleration = extra.maxAcceleration;
+                }
+            }
+            return limits;
+        }
+    }  // namespace server
+}  // namespace gitstar
+
+#endif  // GITSTAR_HAVE_DDS
