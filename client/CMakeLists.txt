@@ -11,6 +11,13 @@ gitstar_target_defaults(gitstar_client)
 
 add_executable(gitstar apps/gitstar_cli.cpp apps/ConnectionFlags.cpp)
 target_link_libraries(gitstar PRIVATE gitstar_client CLI11::CLI11 nlohmann_json::nlohmann_json)
+# dds-echo shares server/dds's subscriber when that library is built (server/ is configured before client/).
+if(TARGET gitstar_dds)
+  target_sources(gitstar PRIVATE apps/DdsEchoCommand.cpp)
+  target_link_libraries(gitstar PRIVATE gitstar_dds)
+else()
+  target_sources(gitstar PRIVATE apps/DdsEchoCommandUnavailable.cpp)
+endif()
 gitstar_target_defaults(gitstar)
 install(TARGETS gitstar RUNTIME DESTINATION bin)
 

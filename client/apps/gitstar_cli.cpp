@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ConnectionFlags.h"
+#include "DdsEchoCommand.h"
 #include "gitstar/client/Client.h"
 
 namespace
@@ -181,6 +182,8 @@ int main(int argc, char **argv)
     sceneGet->add_option("ID", sceneId, "Scene id")->required();
     auto *sceneDelete = scene->add_subcommand("delete", "Delete a stored scene");
     sceneDelete->add_option("ID", sceneId, "Scene id")->required();
+
+    gitstar::cli::addDdsEchoCommand(app);
 
     auto *plan = app.add_subcommand("plan", "Plan, showing each improvement live, then the final path");
     std::string problem, planSceneFile, planSceneId, robot, start, planner, heuristic, format = "text", requestId;
