@@ -1,0 +1,290 @@
+// The DDS mirror through the real server: gitstar-server --dds plans over gRPC while `gitstar dds-echo` (the CLI,
+// a separate process) subscribes like a robot controller. Every process pins Cyclone to loopback (the server
+// with --dds-loopback, the echo through CYCLONEDDS_URI) and each test uses a domain of its own.
+// Built only together with the DDS mirror; otherwise this file is empty.
+#if __has_include("gitstar/dds/LoopbackConfig.h")
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "gitstar/dds/LoopbackConfig.h"
+#include "gitstar/planner/timing/RobotJointLimits.h"
+#include "gitstar/server/PlanMirrorBridge.h"
+#include "service_test_support.h"
+
+using namespace gitstar;
+using namespace gitstar::servicetest;
+
+namespace
+{
+    /** A DDS domain per test and process, so that tests run in parallel never see each other's samples. */
+    int testDomain(int salt)
+    {
+        return (static_cast<int>(getpid()) * 7 + salt) % 200 + 10;
+    }
+
+    std::vector<std::string> serverArguments(int domain)
+    {
+        return {"--dds",          "--dds-loopback", "--dds-domain", std::to_string(domain),
+                "--dds-frame-id", "base_link",      "--workers",    "1"};
+    }
+
+    std::string scratchPath(const std::string &name)
+    {
+        return "/tmp/gitstar-dds-server-" + std::to_string(getpid()) + "-" + name;
+    }
+
+    /** `gitstar dds-echo --format json` on one topic, in its own process; its stderr goes to a log file. */
+    class EchoProcess
+    {
+    public:
+        EchoProcess(int domain, const std::string &topic, int count, const std::string &name)
+            : logPath_(scratchPath(name + ".err")),
+              process_(
+                  {std::string(GITSTAR_BINARY_DIR) + "/bin/gitstar", "dds-echo", "--domain", std::to_string(domain),
+                   "--topic", topic, "--count", std::to_string(count), "--format", "json", "--timeout", "180"},
+                  logPath_, {"CYCLONEDDS_URI=" + dds::loopbackConfig()})
+        {
+        }
+
+        ~EchoProcess()
+        {
+            if (!::testing::Test::HasFailure())
+            {
+                std::remove(logPath_.c_str());
+            }
+        }
+
+        /** Polls the echo's stderr for its "matched" line: a VOLATILE reader only gets what is written after. */
+        bool waitUntilMatched(double seconds) const
+        {
+            const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+            while (std::chrono::steady_clock::now() < until)
+            {
+                std::ifstream in(logPath_);
+                const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+                if (text.find("dds-echo: matched") != std::string::npos)
+                {
+                    return true;
+                }
+                std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            }
+            return false;
+        }
+
+        /** The next JSON sample, or null when none arrives in time. */
+        nlohmann::json next(double seconds)
+        {
+            const std::string line = process_.readLine(seconds);
+            return line.empty() ? nlohmann::json() : nlohmann::json::parse(line);
+        }
+
+        ChildProcess &process() { return process_; }
+        const std::string &logPath() const { return logPath_; }
+
+    private:
+        std::string logPath_;
+        ChildProcess process_;
+    };
+
+    std::vector<std::vector<double>> waypointsOf(const v1::PlanUpdate &update)
+    {
+        std::vector<std::vector<double>> waypoints;
+        for (const auto &waypoint : update.path().waypoints())
+        {
+            waypoints.emplace_back(waypoint.positions().begin(), waypoint.positions().end());
+        }
+        return waypoints;
+    }
+
+    double scrapeCounter(const ServerProcess &server, const std::string &name)
+    {
+        const std::string text = runCommand("curl -s --max-time 10 http://" + server.metricsAddress() + "/metrics");
+        const auto at = text.find("\n" + name + " ");
+        return at == std::string::npos ? -1.0 : std::stod(text.substr(at + name.size() + 2));
+    }
+
+    /** An arm plan that succeeds quickly: RRT-Connect in the built-in cup scene. */
+    v1::PlanRequest armRequest(const std::string &id)
+    {
+        v1::PlanRequest request = problemRequest("cup_placement", 0, 20.0, "rrtconnect");
+        request.set_request_id(id);
+        request.set_simplify(true);
+        return request;
+    }
+}  // namespace
+
+TEST(DdsServerMirror, CliSubscriberGetsEveryImprovementAndTheFinalAsTheGrpcStream)
+{
+    const int domain = testDomain(1);
+    ServerProcess server(serverArguments(domain));
+    ASSERT_TRUE(server.started());
+    EchoProcess echo(domain, "gitstar/plan_updates", 0, "updates");
+    ASSERT_TRUE(echo.waitUntilMatched(90.0)) << "no match; echo log " << echo.logPath();
+
+    // GIT* on DW-R4 improves several times within its budget; every improvement is streamed.
+    v1::PlanRequest request = problemRequest("dividing_walls", 4, 1.5, "gitstar");
+    request.set_request_id("dds-updates-" + std::to_string(getpid()));
+    request.set_seed(7);
+    std::vector<v1::PlanUpdate> streamed;
+    const grpc::Status status = server.client().plan(request, streamed);
+    ASSERT_TRUE(status.ok()) << status.error_message();
+    ASSERT_GE(streamed.size(), 2u);
+    ASSERT_EQ(streamed.back().kind(), v1::FINAL);
+    ASSERT_EQ(streamed.back().code(), v1::SUCCESS);
+
+    std::vector<nlohmann::json> mirrored;
+    while (mirrored.empty() || mirrored.back().at("kind") != "FINAL")
+    {
+        nlohmann::json sample = echo.next(120.0);
+        ASSERT_FALSE(sample.is_null()) << "the subscriber stopped after " << mirrored.size() << " samples";
+        ASSERT_EQ(sample.at("request_id"), request.request_id());
+        mirrored.push_back(std::move(sample));
+    }
+    // The mirror sees every update the planner thread sends; the gRPC stream may coalesce superseded
+    // improvements for a slow reader (its sequence then has gaps), so compare by sequence number.
+    ASSERT_EQ(mirrored.size(), static_cast<std::size_t>(streamed.back().sequence()));
+    for (std::size_t i = 0; i < mirrored.size(); ++i)
+    {
+        EXPECT_EQ(mirrored[i].at("seq").get<std::uint64_t>(), i + 1) << "samples must arrive in stream order";
+    }
+    for (const v1::PlanUpdate &update : streamed)
+    {
+        const nlohmann::json &sample = mirrored.at(update.sequence() - 1);
+        EXPECT_EQ(sample.at("kind"), v1::UpdateKind_Name(update.kind()));
+        EXPECT_EQ(sample.at("cost").get<double>(), update.cost()) << "seq " << update.sequence();
+        EXPECT_EQ(sample.at("elapsed").get<double>(), update.elapsed());
+        EXPECT_EQ(sample.at("joint_names").get<std::vector<std::string>>(),
+                  std::vector<std::string>(update.path().joint_names().begin(), update.path().joint_names().end()));
+        EXPECT_EQ(sample.at("waypoints").get<std::vector<std::vector<double>>>(), waypointsOf(update))
+            << "seq " << update.sequence();
+    }
+    EXPECT_EQ(mirrored.back().at("code"), "SUCCESS");
+    EXPECT_EQ(scrapeCounter(server, "gitstar_dds_publish_errors_total"), 0.0);
+}
+
+TEST(DdsServerMirror, RosTypedReaderGetsTheFinalTrajectoryWithinTheScaledLimits)
+{
+    const int domain = testDomain(2);
+    ServerProcess server(serverArguments(domain));
+    ASSERT_TRUE(server.started());
+    // The echo reads with the ROS 2 type name trajectory_msgs::msg::dds_::JointTrajectory_ and QoS (RELIABLE,
+    // VOLATILE, KEEP_LAST 1), as a joint_trajectory_controller does.
+    EchoProcess echo(domain, "rt/gitstar/joint_trajectory", 1, "trajectory");
+    ASSERT_TRUE(echo.waitUntilMatched(90.0)) << "no match; echo log " << echo.logPath();
+
+    const double velocityScaling = 0.3;
+    v1::PlanRequest request = armRequest("dds-trajectory-" + std::to_string(getpid()));
+    request.mutable_trajectory()->set_velocity_scaling(velocityScaling);
+    request.mutable_trajectory()->set_acceleration_scaling(0.5);
+    std::vector<v1::PlanUpdate> streamed;
+    const grpc::Status status = server.client().plan(request, streamed);
+    ASSERT_TRUE(status.ok()) << status.error_message();
+    const v1::PlanUpdate &final = streamed.back();
+    ASSERT_EQ(final.code(), v1::SUCCESS) << final.message();
+
+    const nlohmann::json trajectory = echo.next(120.0);
+    ASSERT_FALSE(trajectory.is_null()) << "no trajectory; echo log " << echo.logPath();
+    EXPECT_EQ(trajectory.at("type"), "trajectory_msgs::msg::dds_::JointTrajectory_");
+    EXPECT_EQ(trajectory.at("frame_id"), "base_link");
+    const auto jointNames = trajectory.at("joint_names").get<std::vector<std::string>>();
+    ASSERT_EQ(jointNames,
+              std::vector<std::string>(final.path().joint_names().begin(), final.path().joint_names().end()));
+    const auto waypoints = waypointsOf(final);
+    const nlohmann::json &points = trajectory.at("points");
+    ASSERT_GE(points.size(), waypoints.size());
+    EXPECT_EQ(points.front().at("positions").get<std::vector<double>>(), waypoints.front());
+    EXPECT_EQ(points.back().at("positions").get<std::vector<double>>(), waypoints.back());
+
+    const timing::JointLimitTable limits = server::builtinRobotLimits();
+    std::int64_t previousNs = -1;
+    std::vector<double> previous;
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+        const nlohmann::json &tfs = points[i].at("time_from_start");
+        const std::int64_t ns = tfs.at("sec").get<std::int64_t>() * 1000000000 + tfs.at("nanosec").get<std::int64_t>();
+        ASSERT_GT(ns, previousNs) << "time_from_start must strictly increase at point " << i;
+        const auto positions = points[i].at("positions").get<std::vector<double>>();
+        const auto velocities = points[i].at("velocities").get<std::vector<double>>();
+        ASSERT_EQ(positions.size(), jointNames.size());
+        for (std::size_t j = 0; j < jointNames.size(); ++j)
+        {
+            const double limit = limits.at(jointNames[j]).maxVelocity * velocityScaling;
+            EXPECT_LE(std::abs(velocities[j]), limit * (1.0 + 1e-9)) << jointNames[j] << " at point " << i;
+            if (i > 0)
+            {
+                // Between samples of one straight segment the average speed cannot beat the peak; 1 ns of
+                // rounding in the stamps is the only slack.
+                const double dt = static_cast<double>(ns - previousNs) * 1e-9;
+                EXPECT_LE(std::abs(positions[j] - previous[j]) / dt, limit * (1.0 + 1e-6))
+                    << jointNames[j] << " too fast between points " << i - 1 << " and " << i;
+            }
+        }
+        previousNs = ns;
+        previous = positions;
+    }
+    EXPECT_EQ(scrapeCounter(server, "gitstar_dds_publish_errors_total"), 0.0);
+}
+
+TEST(DdsServerMirror, LateJoiningStatusReaderGetsTheLatestStatus)
+{
+    const int domain = testDomain(3);
+    ServerProcess server(serverArguments(domain));
+    ASSERT_TRUE(server.started());
+    v1::PlanRequest request = problemRequest("dividing_walls", 4, 0.5, "rrtconnect");
+    request.set_request_id("dds-status-" + std::to_string(getpid()));
+    std::vector<v1::PlanUpdate> streamed;
+    ASSERT_TRUE(server.client().plan(request, streamed).ok());
+    const v1::PlanUpdate &final = streamed.back();
+    ASSERT_EQ(final.kind(), v1::FINAL);
+
+    // The subscriber starts only after the plan has ended; TRANSIENT_LOCAL keeps the latest status for it.
+    EchoProcess echo(domain, "gitstar/plan_status", 1, "status");
+    const nlohmann::json status = echo.next(120.0);
+    ASSERT_FALSE(status.is_null()) << "the late joiner got no status; echo log " << echo.logPath();
+    EXPECT_EQ(status.at("request_id"), request.request_id());
+    EXPECT_EQ(status.at("state"), final.code() == v1::SUCCESS ? "SUCCEEDED" : "FAILED") << "only the latest state";
+    EXPECT_EQ(status.at("code"), v1::ResultCode_Name(final.code()));
+    EXPECT_EQ(status.at("updates").get<std::uint64_t>(), final.sequence());
+    EXPECT_EQ(status.at("planner"), final.planner_id());
+    EXPECT_EQ(echo.process().wait(30.0), 0);
+}
+
+TEST(DdsServerMirror, PlanningWithoutAnyReaderIsUnaffected)
+{
+    const int domain = testDomain(4);
+    ServerProcess server(serverArguments(domain));
+    ASSERT_TRUE(server.started());
+    for (int i = 0; i < 3; ++i)
+    {
+        v1::PlanRequest request = i == 0 ? armRequest("dds-noreader-arm") : problemRequest("dividing_walls", 4, 0.3);
+        if (i != 0)
+        {
+            request.set_request_id("dds-noreader-" + std::to_string(i));
+        }
+        request.mutable_trajectory()->set_publish_improvements(true);
+        std::vector<v1::PlanUpdate> streamed;
+        const grpc::Status status = server.client().plan(request, streamed);
+        ASSERT_TRUE(status.ok()) << status.error_message();
+        ASSERT_FALSE(streamed.empty());
+        EXPECT_EQ(streamed.back().kind(), v1::FINAL);
+        EXPECT_EQ(streamed.back().code(), v1::SUCCESS) << request.request_id() << ": " << streamed.back().message();
+    }
+    EXPECT_EQ(scrapeCounter(server, "gitstar_dds_publish_errors_total"), 0.0);
+
+    // A bad scaling factor is the request's fault, refused before any planning or publishing.
+    v1::PlanRequest bad = armRequest("dds-bad-scaling");
+    bad.mutable_trajectory()->set_velocity_scaling(1.5);
+    std::vector<v1::PlanUpdate> none;
+    const grpc::Status refused = server.client().plan(bad, none);
+    EXPECT_EQ(refused.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+    EXPECT_EQ(refused.error_message().rfind("trajectory.velocity_scaling", 0), 0u) << refused.error_message();
+}
+
+#endif  // __has_include("gitstar/dds/LoopbackConfig.h")
