@@ -37,3 +37,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/load/gitstar_load.cpp)
   gitstar_target_defaults(gitstar-load)
   install(TARGETS gitstar-load RUNTIME DESTINATION bin)
 endif()
+
+# DDS measurements through the server; only with the mirror.
+if(TARGET gitstar_dds AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/load/gitstar_load_dds.cpp)
+  add_executable(gitstar-load-dds load/gitstar_load_dds.cpp)
+  target_link_libraries(gitstar-load-dds PRIVATE gitstar_client gitstar_dds CLI11::CLI11)
+  gitstar_target_defaults(gitstar-load-dds)
+endif()
