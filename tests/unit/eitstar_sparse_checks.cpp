@@ -1,8 +1,9 @@
-// The sparse-check schedule: bisection order, nesting across levels, the cap at full resolution, and the
-// checker's resumption and invalid-state handling.
+// The sparse-check schedule: bisection order, nesting across levels, the cap at full resolution, the checker's
+// resumption and invalid-state handling, and the full-resolution sweep that continues a sparse prefix.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <vector>
 
@@ -193,6 +194,7 @@ TEST(EitstarSparseChecker, ResumesWithoutRecheckingAndNests)
     EXPECT_EQ(done, 63u);
     const std::set<double> unique(line.checker->checked.begin(), line.checker->checked.end());
     EXPECT_EQ(unique.size(), 63u);
+    EXPECT_EQ(line.checker->calls, 63u);
 }
 
 TEST(EitstarSparseChecker, SparseLevelsMissThinObstaclesThatTheFullCheckFinds)
@@ -206,13 +208,131 @@ TEST(EitstarSparseChecker, SparseLevelsMissThinObstaclesThatTheFullCheckFinds)
     EXPECT_LT(done, 999u);
 }
 
-TEST(EitstarSparseChecker, StopsWhenTerminationFires)
+TEST(EitstarSparseChecker, SparseLevelStopsWhenTerminationFiresAndKeepsItsPrefix)
 {
     Line line(2.0, 3.0);
     SparseCollisionChecker checker(line.si);
     const ompl::base::PlannerTerminationCondition ptc = ompl::base::plannerAlwaysTerminatingCondition();
     std::uint32_t done = 0u;
-    EXPECT_EQ(checker.check(line.a, line.b, 100000u, done, 100000u, &ptc), EdgeCheckResult::Interrupted);
+    EXPECT_EQ(checker.check(line.a, line.b, 100000u, done, 50000u, &ptc), EdgeCheckResult::Interrupted);
     EXPECT_LT(done, 1000u);
     EXPECT_EQ(line.checker->calls, done);
+}
+
+TEST(EitstarSparseChecker, FullCheckStopsWhenTerminationFiresAndKeepsTheEarlierCount)
+{
+    Line line(2.0, 3.0);
+    SparseCollisionChecker checker(line.si);
+    std::uint32_t done = 0u;
+    ASSERT_EQ(checker.check(line.a, line.b, 100000u, done, 7u, nullptr), EdgeCheckResult::Valid);
+    const ompl::base::PlannerTerminationCondition ptc = ompl::base::plannerAlwaysTerminatingCondition();
+    EXPECT_EQ(checker.check(line.a, line.b, 100000u, done, 100000u, &ptc), EdgeCheckResult::Interrupted);
+    // The sweep's positions are not a schedule prefix, so the count stays at the sparse level.
+    EXPECT_EQ(done, 7u);
+    EXPECT_LT(line.checker->calls, 7u + 1000u);
+}
+
+TEST(EitstarSparseChecker, FullCheckVisitsEveryRemainingPositionOnceAfterAnyPrefix)
+{
+    for (std::uint32_t segments : {2u, 3u, 4u, 5u, 17u, 64u, 100u, 1025u})
+    {
+        for (std::uint32_t prefix : {0u, 1u, 2u, 3u, 7u, 15u})
+        {
+            Line line(2.0, 3.0);
+            SparseCollisionChecker checker(line.si);
+            std::uint32_t done = 0u;
+            ASSERT_EQ(checker.check(line.a, line.b, segments, done, prefix, nullptr), EdgeCheckResult::Valid);
+            ASSERT_EQ(checker.check(line.a, line.b, segments, done, segments, nullptr), EdgeCheckResult::Valid);
+            EXPECT_EQ(done, segments - 1u);
+            EXPECT_EQ(line.checker->calls, segments - 1u) << segments << " prefix " << prefix;
+            std::set<long> grid;
+            for (double x : line.checker->checked)
+            {
+                grid.insert(std::lround(x * segments));
+            }
+            EXPECT_EQ(grid.size(), segments - 1u);
+            if (!grid.empty())
+            {
+                EXPECT_EQ(*grid.begin(), 1);
+                EXPECT_EQ(*grid.rbegin(), static_cast<long>(segments) - 1);
+            }
+        }
+    }
+}
+
+TEST(EitstarSparseChecker, FullCheckCoversTheEdgeCoarselyFirst)
+{
+    // The first states of a full check are spread over the whole edge, so an obstacle anywhere is met early.
+    Line line(2.0, 3.0);
+    SparseCollisionChecker checker(line.si);
+    std::uint32_t done = 0u;
+    ASSERT_EQ(checker.check(line.a, line.b, 1000u, done, 1000u, nullptr), EdgeCheckResult::Valid);
+    std::vector<double> first(line.checker->checked.begin(), line.checker->checked.begin() + 15);
+    std::sort(first.begin(), first.end());
+    double widestGap = first.front();
+    for (std::size_t i = 1u; i < first.size(); ++i)
+    {
+        widestGap = std::max(widestGap, first[i] - first[i - 1u]);
+    }
+    widestGap = std::max(widestGap, 1.0 - first.back());
+    EXPECT_LT(widestGap, 0.14);
+}
+
+TEST(EitstarSparseChecker, FullCheckFindsAThinObstacleWithoutSparseLevels)
+{
+    Line line(0.30, 0.3001);
+    SparseCollisionChecker checker(line.si);
+    std::uint32_t done = 0u;
+    EXPECT_EQ(checker.check(line.a, line.b, 100000u, done, 100000u, nullptr), EdgeCheckResult::Invalid);
+}
+
+TEST(EitstarSparseChecker, InterpolatesExactlyAsTheStateSpace)
+{
+    // The checker interpolates real vectors itself; the states must be the space's own, bit for bit.
+    auto space = std::make_shared<ompl::base::RealVectorStateSpace>(3u);
+    space->setBounds(-1.0, 1.0);
+    auto si = std::make_shared<ompl::base::SpaceInformation>(space);
+    std::vector<std::vector<double>> checked;
+    si->setStateValidityChecker(
+        [&checked](const ompl::base::State *state)
+        {
+            const double *x = state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+            checked.push_back({x[0], x[1], x[2]});
+            return true;
+        });
+    si->setup();
+    ompl::base::State *a = si->allocState();
+    ompl::base::State *b = si->allocState();
+    ompl::base::State *expected = si->allocState();
+    const double from[3] = {-0.731, 0.1234567, 0.9};
+    const double to[3] = {0.377, -0.99, 0.3333333};
+    for (unsigned int d = 0u; d < 3u; ++d)
+    {
+        a->as<ompl::base::RealVectorStateSpace::StateType>()->values[d] = from[d];
+        b->as<ompl::base::RealVectorStateSpace::StateType>()->values[d] = to[d];
+    }
+    SparseCollisionChecker checker(si);
+    std::uint32_t done = 0u;
+    const std::uint32_t segments = 777u;
+    ASSERT_EQ(checker.check(a, b, segments, done, 3u, nullptr), EdgeCheckResult::Valid);
+    ASSERT_EQ(checker.check(a, b, segments, done, segments, nullptr), EdgeCheckResult::Valid);
+    ASSERT_EQ(checked.size(), segments - 1u);
+    std::set<std::uint32_t> matched;
+    for (std::uint32_t position = 1u; position < segments; ++position)
+    {
+        space->interpolate(a, b, static_cast<double>(position) * (1.0 / segments), expected);
+        const double *x = expected->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+        for (std::size_t i = 0u; i < checked.size(); ++i)
+        {
+            if (checked[i][0] == x[0] && checked[i][1] == x[1] && checked[i][2] == x[2])
+            {
+                matched.insert(position);
+                break;
+            }
+        }
+    }
+    EXPECT_EQ(matched.size(), segments - 1u);
+    si->freeState(a);
+    si->freeState(b);
+    si->freeState(expected);
 }
