@@ -14,9 +14,15 @@
 #include <nlohmann/json.hpp>
 
 #include "gitstar/dds/LoopbackConfig.h"
+#include "gitstar/dds/Participant.h"
+#include "gitstar/dds/QosProfiles.h"
+#include "gitstar/dds/Reader.h"
+#include "gitstar/dds/Topic.h"
+#include "gitstar/dds/WaitSet.h"
 #include "gitstar/planner/timing/RobotJointLimits.h"
 #include "gitstar/server/PlanMirrorBridge.h"
 #include "service_test_support.h"
+#include "trajectory_msgs/msg/JointTrajectory.h"
 
 using namespace gitstar;
 using namespace gitstar::servicetest;
@@ -230,6 +236,115 @@ TEST(DdsServerMirror, RosTypedReaderGetsTheFinalTrajectoryWithinTheScaledLimits)
         previous = positions;
     }
     EXPECT_EQ(scrapeCounter(server, "gitstar_dds_publish_errors_total"), 0.0);
+}
+
+namespace
+{
+    /** The rest points of a stop-at-waypoints trajectory (every velocity 0) are the path's waypoints. */
+    std::vector<std::vector<double>> restPoints(const trajectory_msgs_msg_dds__JointTrajectory_ &trajectory)
+    {
+        std::vector<std::vector<double>> rest;
+        for (std::uint32_t i = 0; i < trajectory.points._length; ++i)
+        {
+            const auto &point = trajectory.points._buffer[i];
+            bool still = true;
+            for (std::uint32_t j = 0; j < point.velocities._length; ++j)
+            {
+                still = still && point.velocities._buffer[j] == 0.0;
+            }
+            if (still)
+            {
+                rest.emplace_back(point.positions._buffer, point.positions._buffer + point.positions._length);
+            }
+        }
+        return rest;
+    }
+
+    bool samePath(const std::vector<std::vector<double>> &a, const std::vector<std::vector<double>> &b)
+    {
+        if (a.size() != b.size())
+        {
+            return false;
+        }
+        for (std::size_t i = 0; i < a.size(); ++i)
+        {
+            for (std::size_t j = 0; j < a[i].size(); ++j)
+            {
+                if (b[i].size() != a[i].size() || std::abs(a[i][j] - b[i][j]) > 1e-9)
+                {
+                    return false;
+                }
+            }
+        }
+        return true;
+    }
+}  // namespace
+
+TEST(DdsServerMirror, ImprovementsGetTrajectoriesOnlyWhenTheRequestAsks)
+{
+    const int domain = testDomain(5);
+    ServerProcess server(serverArguments(domain));
+    ASSERT_TRUE(server.started());
+    // A reader in this process with the ROS 2 type, but a deeper history than a controller's KEEP_LAST 1, so that
+    // an improvement's trajectory is not replaced by the FINAL's before this test takes it.
+    setenv("CYCLONEDDS_URI", dds::loopbackConfig().c_str(), 1);
+    const dds::Participant participant(static_cast<std::uint32_t>(domain));
+    const dds::Topic topic(participant, trajectory_msgs_msg_dds__JointTrajectory__desc, "rt/gitstar/joint_trajectory");
+    dds::Qos qos = dds::qos::rosTrajectoryReader();
+    qos.keepLast(32);
+    const dds::Reader reader(participant, topic, qos);
+    const auto matchUntil = std::chrono::steady_clock::now() + std::chrono::seconds(90);
+    while (reader.matchedWriters() <= 0 && std::chrono::steady_clock::now() < matchUntil)
+    {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    ASSERT_GT(reader.matchedWriters(), 0);
+
+    // Plan A does not ask for improvements, plan B does: expected, in order, A's FINAL, B's IMPROVED, B's FINAL.
+    std::vector<std::vector<std::vector<double>>> expected;
+    for (const bool improvements : {false, true})
+    {
+        v1::PlanRequest request = armRequest(std::string("dds-improvements-") + (improvements ? "on" : "off"));
+        request.set_seed(improvements ? 11 : 5);
+        request.mutable_trajectory()->set_publish_improvements(improvements);
+        std::vector<v1::PlanUpdate> streamed;
+        ASSERT_TRUE(server.client().plan(request, streamed).ok());
+        ASSERT_EQ(streamed.back().code(), v1::SUCCESS) << streamed.back().message();
+        // Only a path with the full set of updates tells the two modes apart; gRPC coalescing would hide some.
+        ASSERT_EQ(streamed.size(), static_cast<std::size_t>(streamed.back().sequence()));
+        for (const v1::PlanUpdate &update : streamed)
+        {
+            if (improvements || update.kind() == v1::FINAL)
+            {
+                expected.push_back(waypointsOf(update));
+            }
+        }
+    }
+    ASSERT_GE(expected.size(), 3u);
+
+    std::vector<std::vector<std::vector<double>>> received;
+    dds::WaitSet waitSet(participant);
+    waitSet.attachDataAvailable(reader);
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (received.size() < expected.size() && std::chrono::steady_clock::now() < until)
+    {
+        waitSet.wait(std::chrono::milliseconds(100));
+        const dds::LoanedSamples samples = reader.take();
+        for (std::size_t i = 0; i < samples.size(); ++i)
+        {
+            if (samples.info(i).valid_data)
+            {
+                received.push_back(restPoints(samples.sample<trajectory_msgs_msg_dds__JointTrajectory_>(i)));
+            }
+        }
+    }
+    ASSERT_EQ(received.size(), expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i)
+    {
+        EXPECT_TRUE(samePath(received[i], expected[i]))
+            << "trajectory " << i << " stops at " << received[i].size() << " points, expected the "
+            << expected[i].size() << " waypoints of update " << i << " (A final, then B's updates)";
+    }
 }
 
 TEST(DdsServerMirror, LateJoiningStatusReaderGetsTheLatestStatus)
