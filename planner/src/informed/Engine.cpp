@@ -66,6 +66,7 @@ namespace gitstar
                 pdef_->setOptimizationObjective(std::make_shared<ompl::base::PathLengthOptimizationObjective>(si_));
             }
             objective_ = pdef_->getOptimizationObjective();
+            graph_->setSeed(parameters_.seed);
             graph_->setProblem(pdef_);
             graph_->setRadiusFactor(parameters_.radiusFactor);
             graph_->setUseKNearest(parameters_.useKNearest);

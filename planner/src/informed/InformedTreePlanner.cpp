@@ -36,6 +36,8 @@ namespace gitstar
                                        &InformedTreePlanner::getInitialNumberOfSparseCollisionChecks, "1:1:1000");
             declareParam<bool>("connect_starts_to_goals", this, &InformedTreePlanner::setConnectStartsToGoals,
                                &InformedTreePlanner::getConnectStartsToGoals, "0,1");
+            declareParam<unsigned int>("seed", this, &InformedTreePlanner::setSeed, &InformedTreePlanner::getSeed,
+                                       "0:1:4294967295");
 
             const Engine *engine = engine_.get();
             addPlannerProgressProperty("iterations INTEGER",
@@ -150,6 +152,14 @@ namespace gitstar
         bool InformedTreePlanner::getConnectStartsToGoals() const
         {
             return engine_->parameters().connectStartsToGoals;
+        }
+        void InformedTreePlanner::setSeed(unsigned int seed)
+        {
+            engine_->parameters().seed = seed;
+        }
+        unsigned int InformedTreePlanner::getSeed() const
+        {
+            return engine_->parameters().seed;
         }
     }  // namespace informed
 }  // namespace gitstar

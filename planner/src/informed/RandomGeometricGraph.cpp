@@ -7,6 +7,8 @@
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/util/GeometricEquations.h>
 
+#include "gitstar/planner/informed/SeededPathLengthSampler.h"
+
 namespace gitstar
 {
     namespace informed
@@ -87,6 +89,12 @@ namespace gitstar
             clear();
             pdef_ = pdef;
             objective_ = pdef->getOptimizationObjective();
+            rng_.reset();
+            if (seed_ != 0u)
+            {
+                rng_ = std::make_unique<ompl::RNG>();
+                rng_->setLocalSeed(seed_);
+            }
         }
 
         ompl::base::State *RandomGeometricGraph::allocateRaw()
@@ -193,7 +201,24 @@ namespace gitstar
             }
             if (!starts_.empty() && !goals_.empty())
             {
-                sampler_ = objective_->allocInformedStateSampler(pdef_, kSamplerMaxCalls);
+                if (rng_ && SeededPathLengthSampler::supports(pdef_))
+                {
+                    std::vector<const ompl::base::State *> starts;
+                    std::vector<const ompl::base::State *> goals;
+                    for (const StateId start : starts_)
+                    {
+                        starts.push_back(states_[start].raw);
+                    }
+                    for (const StateId goal : goals_)
+                    {
+                        goals.push_back(states_[goal].raw);
+                    }
+                    sampler_ = std::make_shared<SeededPathLengthSampler>(pdef_, kSamplerMaxCalls, starts, goals, *rng_);
+                }
+                else
+                {
+                    sampler_ = objective_->allocInformedStateSampler(pdef_, kSamplerMaxCalls);
+                }
             }
             ++tag_;
         }

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+
 namespace gitstar
 {
     namespace informed
@@ -25,6 +27,9 @@ namespace gitstar
                 it costs one sparse check per start-goal pair per batch (a blocked straight line fails at once) and
                 makes an unobstructed straight line the first solution, as BIT* and AIT* find it. */
             bool connectStartsToGoals{true};
+            /** Non-zero: samples come from an RNG seeded with this for every problem, so a run is reproducible
+                in any process (see RandomGeometricGraph::setSeed). 0: OMPL's process-seeded samplers. */
+            std::uint32_t seed{0u};
         };
     }  // namespace informed
 }  // namespace gitstar

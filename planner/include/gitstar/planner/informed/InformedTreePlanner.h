@@ -45,6 +45,10 @@ namespace gitstar
             unsigned int getInitialNumberOfSparseCollisionChecks() const;
             void setConnectStartsToGoals(bool connect);
             bool getConnectStartsToGoals() const;
+            /** Seed of the planner's own sampling RNG for the following problems; 0 = OMPL's process-wide seeding.
+                Takes effect at the next problem (after clear() or a new problem definition). */
+            void setSeed(unsigned int seed);
+            unsigned int getSeed() const;
 
             const Engine &engine() const { return *engine_; }
 

@@ -9,6 +9,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/samplers/InformedStateSampler.h>
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include "gitstar/planner/informed/SearchFeatures.h"
 #include "gitstar/planner/informed/State.h"
@@ -43,6 +44,10 @@ namespace gitstar
             void setUseKNearest(bool useKNearest) { useKNearest_ = useKNearest; }
             /** Whether starts and goals are always each other's neighbours. */
             void setConnectStartsToGoals(bool connect) { connectStartsToGoals_ = connect; }
+            /** Non-zero: every sample of the next problems comes from an RNG seeded with this at setProblem, so
+                the same seed gives the same samples in any process (path length in R^n; other objectives keep
+                OMPL's process-seeded sampler). 0: OMPL's samplers, as upstream. */
+            void setSeed(std::uint32_t seed) { seed_ = seed; }
 
             /** Adds a start or goal (copied). Call startsOrGoalsChanged() once after adding a group of them. */
             StateId addStart(const ompl::base::State *state);
@@ -139,6 +144,10 @@ namespace gitstar
             SearchFeatures *features_;
             ompl::base::ProblemDefinitionPtr pdef_;
             ompl::base::OptimizationObjectivePtr objective_;
+            std::uint32_t seed_{0u};
+            /** Seeded afresh for every problem so that a reused planner repeats itself. Declared before the sampler
+             * that uses it. */
+            std::unique_ptr<ompl::RNG> rng_;
             ompl::base::InformedSamplerPtr sampler_;
             std::unique_ptr<ompl::NearestNeighborsGNATNoThreadSafety<StateId>> nn_;
 
