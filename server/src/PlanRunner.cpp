@@ -339,6 +339,18 @@ namespace gitstar
                 return {};
             }
 
+            /** The request's 64-bit seed as the planners' 32-bit one; 0 (unseeded) stays 0 and no other seed
+                becomes 0. */
+            std::uint32_t plannerSeed(std::uint64_t seed)
+            {
+                if (seed == 0u)
+                {
+                    return 0u;
+                }
+                const auto folded = static_cast<std::uint32_t>(seed ^ (seed >> 32u));
+                return folded != 0u ? folded : 1u;
+            }
+
             std::uint64_t parseCount(const std::string &text)
             {
                 try
@@ -638,6 +650,12 @@ namespace gitstar
                                (threshold > 0.0 && stream.bestCost() <= threshold);
                     });
 
+                // Our planners draw from their own RNG when given a seed, so a seeded request repeats itself
+                // whatever else the process runs; set it on every request because planners are reused.
+                if (planner->params().hasParam("seed"))
+                {
+                    planner->params().setParam("seed", std::to_string(plannerSeed(job.request.seed())));
+                }
                 planner->clear();
                 planner->setProblemDefinition(pdef);
                 stream.setPlanningStarted();
