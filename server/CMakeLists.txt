@@ -6,6 +6,8 @@ find_package(spdlog REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(octomap REQUIRED)
+# URDF robots in requests: the XML is checked for file references before the planner library parses it.
+find_library(GITSTAR_TINYXML_LIBRARY tinyxml REQUIRED)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dds/CMakeLists.txt)
   add_subdirectory(dds)
@@ -19,7 +21,7 @@ target_include_directories(gitstar_server_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_include_directories(gitstar_server_core SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(gitstar_server_core
   PUBLIC gitstar::planner gitstar_proto prometheus-cpp::core spdlog::spdlog
-  PRIVATE OpenSSL::Crypto ${OCTOMAP_LIBRARIES})
+  PRIVATE OpenSSL::Crypto ${OCTOMAP_LIBRARIES} ${GITSTAR_TINYXML_LIBRARY})
 gitstar_target_defaults(gitstar_server_core)
 if(TARGET gitstar_dds)
   target_link_libraries(gitstar_server_core PUBLIC gitstar_dds)

@@ -9,6 +9,7 @@
 #include "gitstar/planner/bench/PlannerFactory.h"
 #include "gitstar/planner/robot/BuiltinArm.h"
 #include "gitstar/planner/scene/BuiltinScenes.h"
+#include "gitstar/planner/scene/SceneHash.h"
 #include "gitstar/server/LatestWinsSlot.h"
 
 namespace gitstar
@@ -438,8 +439,33 @@ namespace gitstar
                                 grpc::StatusCode::NOT_FOUND,
                                 "robot.builtin: unknown robot '" + request.robot().builtin() + "' (see GetServerInfo)");
                         case v1::RobotSpec::kUrdf:
-                            return grpc::Status(grpc::StatusCode::UNIMPLEMENTED,
-                                                "robot.urdf: URDF robots are not supported by this server yet");
+                        {
+                            const std::string &urdf = request.robot().urdf();
+                            const std::string urdfHash = scene::sha256Hex(urdf);
+                            const std::string worldId = scene->id() + "/" + urdfHash;
+                            if (auto world = urdfWorlds_.get(worldId))
+                            {
+                                job.world = std::move(world);
+                                break;
+                            }
+                            try
+                            {
+                                auto world = makeUrdfRobotWorld(scene, parseRequestUrdf(urdf), urdfHash);
+                                // The library geometry repeats the scene's, and the chain is a few times its text.
+                                job.world = urdfWorlds_.put(worldId, world, scene->sizeBytes() + 4 * urdf.size()).first;
+                            }
+                            catch (const UrdfRejected &error)
+                            {
+                                return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, error.what());
+                            }
+                            catch (const std::invalid_argument &error)
+                            {
+                                return grpc::Status(
+                                    grpc::StatusCode::INVALID_ARGUMENT,
+                                    std::string("scene: cannot be used with a URDF robot: ") + error.what());
+                            }
+                            break;
+                        }
                         case v1::RobotSpec::KIND_NOT_SET:
                             return invalidField("robot", "is required with scene_id or scene");
                     }

@@ -14,6 +14,7 @@
 #include "gitstar/server/Metrics.h"
 #include "gitstar/server/PlanSession.h"
 #include "gitstar/server/SceneGeometry.h"
+#include "gitstar/server/UrdfRobotWorld.h"
 #include "gitstar/server/Validation.h"
 #include "gitstar/server/WorkerPool.h"
 #include "gitstar/v1/service.grpc.pb.h"
@@ -94,6 +95,8 @@ namespace gitstar
             SceneCache &cache_;
             Metrics &metrics_;
             ProblemCatalog problems_;
+            /** Parsed URDF robots with their scene's library geometry: 64 MiB beyond the scene cache. */
+            UrdfWorldCache urdfWorlds_{std::size_t{64} << 20u};
             std::atomic<bool> draining_{false};
             mutable std::mutex sessionsMutex_;
             std::set<PlanSessionPtr> sessions_;
