@@ -4,6 +4,7 @@
 //   gitstar-load latency    improvement found in the planner → received by the client
 //   gitstar-load throughput short plans per second from concurrent clients
 //   gitstar-load soak       many plans; resident memory after warm-up and at the end (from /metrics)
+//   gitstar-load release    client cancel / client deadline of a running plan → the next queued plan starts
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -156,6 +157,70 @@ namespace
         pclose(pipe);
         return value;
     }
+    /** One release measurement: a long plan runs on the only worker with a short plan queued behind it; the
+        long plan's client cancels it (or its client deadline passes); the result is the time from then to the
+        queued plan's planning start (server stamp, same system clock on loopback). Returns NaN if the queued
+        plan did not reach the server before the release or did not run. */
+    double measureRelease(const std::string &server, const std::string &planner, bool byDeadline, double deadline)
+    {
+        gitstar::Client holder(server);
+        gitstar::Client next(server);
+        // Deadline mode does not wait for the long plan's first solution.
+        std::atomic<bool> running{byDeadline};
+        std::atomic<std::int64_t> releasedAt{0};
+        std::thread holding(
+            [&]
+            {
+                gitstar::Client::PlanOptions options;
+                auto request = problemRequest("dividing_walls", 4, planner, 30.0);
+                if (byDeadline)
+                {
+                    options.deadlineSeconds = deadline;
+                    // The deadline is set from the system clock when the call starts.
+                    releasedAt = unixNanos() + static_cast<std::int64_t>(deadline * 1e9);
+                }
+                holder.plan(
+                    request,
+                    [&](const v1::PlanUpdate &)
+                    {
+                        if (byDeadline)
+                        {
+                            return true;
+                        }
+                        running = true;
+                        // Cancel once the queued plan has had time to arrive; stamp just before cancelling.
+                        std::this_thread::sleep_for(std::chrono::milliseconds(30));
+                        releasedAt = unixNanos();
+                        return false;
+                    },
+                    options);
+            });
+        if (byDeadline)
+        {
+            // The long plan need not have found a solution yet; give its request time to reach the worker.
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        }
+        while (!running)
+        {
+            std::this_thread::sleep_for(std::chrono::microseconds(200));
+        }
+        std::int64_t received = 0;
+        std::int64_t started = 0;
+        std::vector<v1::PlanUpdate> updates;
+        const bool ok = next.plan(problemRequest("dividing_walls", 4, "rrtconnect", 0.05), updates).ok();
+        holding.join();
+        if (!ok || updates.empty())
+        {
+            return std::nan("");
+        }
+        received = updates.back().timing().received_unix_nanos();
+        started = updates.back().timing().planning_started_unix_nanos();
+        if (received >= releasedAt || started == 0)
+        {
+            return std::nan("");
+        }
+        return 1e-9 * static_cast<double>(started - releasedAt);
+    }
 }  // namespace
 
 int main(int argc, char **argv)
@@ -195,6 +260,15 @@ int main(int argc, char **argv)
     soak->add_option("--requests", requests, "Plans in total")->capture_default_str();
     soak->add_option("--warmup", warmup, "Plans before the reference memory sample")->capture_default_str();
     soak->add_option("--clients", clients)->capture_default_str();
+    int releases = 50;
+    std::string releasePlanner = "gitstar";
+    double releaseDeadline = 0.3;
+    auto *release = app.add_subcommand(
+        "release", "Client cancel and client deadline of a running plan -> the next queued plan starts (1 worker)");
+    release->add_option("--requests", releases, "Cancellations, and as many deadlines")->capture_default_str();
+    release->add_option("--planner", releasePlanner, "Planner of the plan that is cancelled")->capture_default_str();
+    release->add_option("--deadline", releaseDeadline, "Client deadline of the plan that expires, s")
+        ->capture_default_str();
     CLI11_PARSE(app, argc, argv);
 
     gitstar::Client client(server);
@@ -319,6 +393,29 @@ int main(int argc, char **argv)
         return failed == 0 ? 0 : 1;
     }
 
+    if (*release)
+    {
+        for (const bool byDeadline : {false, true})
+        {
+            std::vector<double> delays;
+            int skipped = 0;
+            for (int i = 0; i < releases; ++i)
+            {
+                const double delay = measureRelease(server, releasePlanner, byDeadline, releaseDeadline);
+                if (std::isnan(delay))
+                {
+                    ++skipped;
+                }
+                else
+                {
+                    delays.push_back(delay);
+                }
+            }
+            summarise(byDeadline ? "client deadline -> next plan starts" : "client cancel -> next plan starts", delays);
+            std::printf("  (%s, %d samples without a queued plan skipped)\n", releasePlanner.c_str(), skipped);
+        }
+        return 0;
+    }
     if (*soak)
     {
         std::atomic<int> next{0};

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs the service measurements of docs/benchmarks-service.md on loopback: starts gitstar-server with the
 # needed worker count for each, runs gitstar-load against it, and stops it.
-# Usage: server/load/run_benchmarks.sh [BUILD_DIR] [SOAK_PLANS]
+# Usage: server/load/run_benchmarks.sh [BUILD_DIR] [SOAK_PLANS]   (SOAK_PLANS defaults to the 10,000 of the goal)
+# Environment: TTFB_REQUESTS (1000), DURATION (10 s), RELEASES (100), WARMUP (1000).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${1:-$root/build}"
@@ -30,6 +31,8 @@ echo "== improvement latency (1 worker, DW-R4, rrtstar, 1 s plans)"
 "$bin/gitstar-load" --server "$grpc" latency --requests 10 --time 1
 echo "== throughput, 1 worker"
 "$bin/gitstar-load" --server "$grpc" throughput --clients 2 --duration "${DURATION:-10}" --time 0.05
+echo "== worker release after client cancel / client deadline (1 worker, ${RELEASES:-100} of each)"
+"$bin/gitstar-load" --server "$grpc" release --requests "${RELEASES:-100}" --planner gitstar
 stop_server
 start_server 2
 echo "== throughput, 2 workers"
