@@ -83,6 +83,19 @@ namespace
     /** "point:N[:radius]" or a built-in robot name. */
     bool parseRobot(const std::string &text, v1::RobotSpec &robot)
     {
+        if (text.rfind("urdf:", 0) == 0)
+        {
+            // The client reads the file; the server never reads files.
+            std::ifstream in(text.substr(5));
+            if (!in)
+            {
+                return false;
+            }
+            std::stringstream urdf;
+            urdf << in.rdbuf();
+            robot.set_urdf(urdf.str());
+            return true;
+        }
         if (text.rfind("point:", 0) != 0)
         {
             robot.set_builtin(text);
@@ -200,7 +213,7 @@ int main(int argc, char **argv)
     auto *idOption = plan->add_option("--scene", planSceneId, "Id of a stored scene");
     problemOption->excludes(fileOption)->excludes(idOption);
     fileOption->excludes(idOption);
-    plan->add_option("--robot", robot, "Robot: a built-in name or point:N[:radius]");
+    plan->add_option("--robot", robot, "Robot: a built-in name, point:N[:radius] or urdf:FILE");
     plan->add_option("--start", start, "Start configuration, comma-separated");
     plan->add_option("--goal", goals,
                      "Goal configuration, comma-separated, optionally ~TOL for a ball (repeat for any-of goals)");
@@ -362,7 +375,7 @@ int main(int argc, char **argv)
     }
     if (!robot.empty() && !parseRobot(robot, *request.mutable_robot()))
     {
-        std::cerr << "error: --robot: expected a built-in name or point:N[:radius]\n";
+        std::cerr << "error: --robot: expected a built-in name, point:N[:radius] or urdf:FILE (readable)\n";
         return 2;
     }
     if (!start.empty() && !parseNumbers(start, *request.mutable_start_state()))
