@@ -3,6 +3,9 @@
 #ifdef GITSTAR_HAVE_DDS
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
 
 #include <spdlog/spdlog.h>
 
@@ -136,12 +139,11 @@ namespace gitstar
             }
         }
 
-        timing::JointLimitTable builtinRobotLimits()
+        timing::JointLimitTable withOverrides(timing::JointLimitTable base, const timing::JointLimitTable &overrides)
         {
-            timing::JointLimitTable limits = timing::readUrdfJointLimits(robot::builtinArmUrdf());
-            for (const auto &[name, extra] : timing::builtinArmAccelerationLimits())
+            for (const auto &[name, extra] : overrides)
             {
-                timing::NamedJointLimit &limit = limits[name];
+                timing::NamedJointLimit &limit = base[name];
                 if (extra.maxVelocity > 0.0)
                 {
                     limit.maxVelocity = extra.maxVelocity;
@@ -151,7 +153,31 @@ namespace gitstar
                     limit.maxAcceleration = extra.maxAcceleration;
                 }
             }
-            return limits;
+            return base;
+        }
+
+        timing::JointLimitTable builtinRobotLimits()
+        {
+            return withOverrides(timing::readUrdfJointLimits(robot::builtinArmUrdf()),
+                                 timing::builtinArmAccelerationLimits());
+        }
+
+        timing::JointLimitTable robotLimitsWithOverridesFile(const std::string &path)
+        {
+            std::ifstream in(path);
+            if (!in)
+            {
+                throw std::invalid_argument("--dds-joint-limits: cannot read " + path);
+            }
+            const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+            try
+            {
+                return withOverrides(builtinRobotLimits(), timing::parseJointLimitsYaml(text));
+            }
+            catch (const std::invalid_argument &error)
+            {
+                throw std::invalid_argument("--dds-joint-limits " + path + ": " + error.what());
+            }
         }
     }  // namespace server
 }  // namespace gitstar

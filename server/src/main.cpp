@@ -200,7 +200,10 @@ int main(int argc, char **argv)
         mirror = gitstar::dds::startMirror(ddsFlags);
         if (mirror)
         {
-            mirrorBridge = std::make_unique<PlanMirrorBridge>(*mirror, metrics, builtinRobotLimits());
+            mirrorBridge = std::make_unique<PlanMirrorBridge>(
+                *mirror, metrics,
+                ddsFlags.jointLimitsFile.empty() ? builtinRobotLimits()
+                                                 : robotLimitsWithOverridesFile(ddsFlags.jointLimitsFile));
         }
     }
     catch (const std::exception &error)

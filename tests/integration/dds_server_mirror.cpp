@@ -3,6 +3,7 @@
 // with --dds-loopback, the echo through CYCLONEDDS_URI) and each test uses a domain of its own.
 // Built only together with the DDS mirror; otherwise this file is empty.
 #if __has_include("gitstar/dds/LoopbackConfig.h")
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -345,6 +346,67 @@ TEST(DdsServerMirror, ImprovementsGetTrajectoriesOnlyWhenTheRequestAsks)
             << "trajectory " << i << " stops at " << received[i].size() << " points, expected the "
             << expected[i].size() << " waypoints of update " << i << " (A final, then B's updates)";
     }
+}
+
+TEST(DdsServerMirror, JointLimitsFileTightensTheTrajectory)
+{
+    const int domain = testDomain(6);
+    const std::string limitsPath = scratchPath("joint_limits.yaml");
+    const double tightVelocity = 0.4;
+    {
+        std::ofstream out(limitsPath);
+        out << "joint_limits:\n";
+        for (int j = 1; j <= 7; ++j)
+        {
+            out << "  panda_joint" << j << ": {has_velocity_limits: true, max_velocity: " << tightVelocity << "}\n";
+        }
+    }
+    std::vector<std::string> arguments = serverArguments(domain);
+    arguments.insert(arguments.end(), {"--dds-joint-limits", limitsPath});
+    ServerProcess server(arguments);
+    ASSERT_TRUE(server.started());
+    EchoProcess echo(domain, "rt/gitstar/joint_trajectory", 1, "tight");
+    ASSERT_TRUE(echo.waitUntilMatched(90.0)) << "no match; echo log " << echo.logPath();
+
+    std::vector<v1::PlanUpdate> streamed;
+    ASSERT_TRUE(server.client().plan(armRequest("dds-tight-" + std::to_string(getpid())), streamed).ok());
+    ASSERT_EQ(streamed.back().code(), v1::SUCCESS) << streamed.back().message();
+    const nlohmann::json trajectory = echo.next(120.0);
+    ASSERT_FALSE(trajectory.is_null()) << "no trajectory; echo log " << echo.logPath();
+    double fastest = 0.0;
+    for (const nlohmann::json &point : trajectory.at("points"))
+    {
+        for (const double v : point.at("velocities").get<std::vector<double>>())
+        {
+            fastest = std::max(fastest, std::abs(v));
+        }
+    }
+    EXPECT_LE(fastest, tightVelocity * (1.0 + 1e-9)) << "the file's limit, not the URDF's 2.175 rad/s";
+    EXPECT_GT(fastest, 0.0);
+    std::remove(limitsPath.c_str());
+}
+
+TEST(DdsServerMirror, MalformedJointLimitsFileStopsTheServerWithAClearError)
+{
+    const std::string limitsPath = scratchPath("bad_limits.yaml");
+    {
+        std::ofstream out(limitsPath);
+        out << "joint_limits:\n  panda_joint3: {has_velocity_limits: true, max_velocity: -1}\n";
+    }
+    const std::string logPath = scratchPath("bad_limits.log");
+    std::vector<std::string> argv{std::string(GITSTAR_BINARY_DIR) + "/bin/gitstar-server", "--listen", "127.0.0.1:0",
+                                  "--metrics-listen", "off"};
+    const std::vector<std::string> dds = serverArguments(testDomain(7));
+    argv.insert(argv.end(), dds.begin(), dds.end());
+    argv.insert(argv.end(), {"--dds-joint-limits", limitsPath});
+    ChildProcess process(argv, logPath);
+    EXPECT_EQ(process.wait(60.0), 2);
+    std::ifstream in(logPath);
+    const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(log.find("--dds-joint-limits"), std::string::npos) << log;
+    EXPECT_NE(log.find("panda_joint3"), std::string::npos) << log;
+    std::remove(limitsPath.c_str());
+    std::remove(logPath.c_str());
 }
 
 TEST(DdsServerMirror, LateJoiningStatusReaderGetsTheLatestStatus)

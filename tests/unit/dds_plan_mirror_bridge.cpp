@@ -5,7 +5,12 @@
 #if __has_include("gitstar/dds/PlanMirror.h")
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -197,6 +202,44 @@ TEST(PlanMirrorBridge, BuiltinLimitsCoverEveryArmJoint)
         EXPECT_GT(limits.at(name).maxVelocity, 0.0) << name;
         EXPECT_GT(limits.at(name).maxAcceleration, 0.0) << name;
     }
+}
+
+TEST(PlanMirrorBridge, OverridesReplaceOnlyTheFieldsTheyState)
+{
+    timing::JointLimitTable overrides;
+    overrides["panda_joint2"] = {0.5, 0.0};
+    overrides["gripper"] = {0.1, 1.0};
+    const timing::JointLimitTable limits = withOverrides(builtinRobotLimits(), overrides);
+    EXPECT_EQ(limits.at("panda_joint2").maxVelocity, 0.5);
+    EXPECT_EQ(limits.at("panda_joint2").maxAcceleration, 7.5) << "a zero field keeps the model's value";
+    EXPECT_EQ(limits.at("panda_joint1").maxVelocity, 2.175);
+    EXPECT_EQ(limits.at("gripper").maxVelocity, 0.1);
+}
+
+TEST(PlanMirrorBridge, JointLimitsFileIsMoveItYamlAndErrorsNameTheFile)
+{
+    const std::string path = "/tmp/gitstar-joint-limits-" + std::to_string(getpid()) + ".yaml";
+    {
+        std::ofstream out(path);
+        out << "joint_limits:\n  panda_joint7: {has_velocity_limits: true, max_velocity: 1.25}\n";
+    }
+    EXPECT_EQ(robotLimitsWithOverridesFile(path).at("panda_joint7").maxVelocity, 1.25);
+    {
+        std::ofstream out(path);
+        out << "joint_limits:\n  panda_joint7: {has_velocity_limits: true, max_velocity: -2}\n";
+    }
+    try
+    {
+        robotLimitsWithOverridesFile(path);
+        ADD_FAILURE() << "a malformed file must be refused";
+    }
+    catch (const std::invalid_argument &error)
+    {
+        EXPECT_NE(std::string(error.what()).find(path), std::string::npos) << error.what();
+        EXPECT_NE(std::string(error.what()).find("panda_joint7"), std::string::npos) << error.what();
+    }
+    std::remove(path.c_str());
+    EXPECT_THROW(robotLimitsWithOverridesFile(path), std::invalid_argument);
 }
 
 #endif  // __has_include("gitstar/dds/PlanMirror.h")

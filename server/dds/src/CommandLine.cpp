@@ -28,6 +28,9 @@ namespace gitstar
             app.add_option("--dds-config", flags.cycloneConfig,
                            "Cyclone configuration (file:// URI or XML), instead of $CYCLONEDDS_URI");
             app.add_flag("--dds-loopback", flags.loopback, "keep DDS traffic on 127.0.0.1 (no multicast)");
+            app.add_option("--dds-joint-limits", flags.jointLimitsFile,
+                           "MoveIt joint_limits.yaml overriding the robot's velocity/acceleration limits")
+                ->check(CLI::ExistingFile);
         }
 
         std::unique_ptr<DdsMirror> startMirror(const MirrorFlags &flags)

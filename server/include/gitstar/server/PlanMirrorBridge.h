@@ -48,6 +48,14 @@ namespace gitstar
         /** The limits of the robots built into the server: the built-in arm's URDF velocity limits with its
             acceleration limits as overrides. */
         timing::JointLimitTable builtinRobotLimits();
+
+        /** base with each positive field of overrides replacing base's (a zero field keeps the base value), so a
+            deployment can tighten the model's limits; joints only in overrides are added. */
+        timing::JointLimitTable withOverrides(timing::JointLimitTable base, const timing::JointLimitTable &overrides);
+
+        /** builtinRobotLimits() with the overrides of a MoveIt joint_limits.yaml file. Throws
+            std::invalid_argument naming the file (and the joint and field, when malformed). */
+        timing::JointLimitTable robotLimitsWithOverridesFile(const std::string &path);
     }  // namespace server
 }  // namespace gitstar
 

@@ -23,11 +23,15 @@ namespace gitstar
             std::string cycloneConfig;
             /** --dds-loopback: keep DDS on 127.0.0.1 (loopbackConfig()); overrides --dds-config. */
             bool loopback{false};
+            /** --dds-joint-limits: a MoveIt joint_limits.yaml whose entries override the robot model's limits
+                (read by the server, which owns the robot models). */
+            std::string jointLimitsFile;
             MirrorOptions options;
         };
 
         /** Adds --dds, --dds-domain, --dds-updates-topic, --dds-status-topic, --dds-trajectory-topic,
-            --dds-no-trajectory, --dds-frame-id, --dds-config and --dds-loopback to app, writing into flags. */
+            --dds-no-trajectory, --dds-frame-id, --dds-config, --dds-loopback and --dds-joint-limits to app, writing
+           into flags. */
         void addMirrorFlags(CLI::App &app, MirrorFlags &flags);
 
         /** nullptr when --dds is off; otherwise applies the Cyclone configuration (setting CYCLONEDDS_URI, so
