@@ -47,32 +47,51 @@ namespace gitstar
         }  // namespace
 
         PlanMirrorBridge::PlanMirrorBridge(dds::PlanMirror &mirror, Metrics &metrics,
-                                           timing::JointLimitTable robotLimits)
-            : mirror_(mirror), metrics_(metrics), robotLimits_(std::move(robotLimits))
+                                           timing::JointLimitTable robotLimits, timing::JointLimitTable urdfOverrides)
+            : mirror_(mirror),
+              metrics_(metrics),
+              robotLimits_(std::move(robotLimits)),
+              urdfOverrides_(std::move(urdfOverrides))
         {
         }
 
         std::optional<dds::TrajectoryTiming> PlanMirrorBridge::timingFor(const std::vector<std::string> &jointNames,
-                                                                         const v1::TrajectoryOptions &options) const
+                                                                         const v1::PlanRequest &request) const
         {
             if (jointNames.empty())
             {
                 return std::nullopt;
             }
+            timing::JointLimitTable requestLimits;
+            if (request.robot().kind_case() == v1::RobotSpec::kUrdf)
+            {
+                try
+                {
+                    requestLimits = withOverrides(timing::readUrdfJointLimits(request.robot().urdf()), urdfOverrides_);
+                }
+                catch (const std::invalid_argument &)
+                {
+                    // The service has already accepted this URDF; a robot we cannot read limits from gets no
+                    // trajectory, as one without limits does.
+                    return std::nullopt;
+                }
+            }
+            const timing::JointLimitTable &table =
+                request.robot().kind_case() == v1::RobotSpec::kUrdf ? requestLimits : robotLimits_;
             dds::TrajectoryTiming timing;
             for (const std::string &name : jointNames)
             {
-                const auto it = robotLimits_.find(name);
+                const auto it = table.find(name);
                 // Point robots and benchmark problems have no physical limits: no trajectory, and no error.
-                if (it == robotLimits_.end() || !usable(it->second))
+                if (it == table.end() || !usable(it->second))
                 {
                     return std::nullopt;
                 }
                 timing.limits.maxVelocity.push_back(it->second.maxVelocity);
                 timing.limits.maxAcceleration.push_back(it->second.maxAcceleration);
             }
-            timing.scaling.velocity = scalingOrDefault(options.velocity_scaling());
-            timing.scaling.acceleration = scalingOrDefault(options.acceleration_scaling());
+            timing.scaling.velocity = scalingOrDefault(request.trajectory().velocity_scaling());
+            timing.scaling.acceleration = scalingOrDefault(request.trajectory().acceleration_scaling());
             return timing;
         }
 
@@ -94,8 +113,12 @@ namespace gitstar
                 {
                     record.waypoints.emplace_back(waypoint.positions().begin(), waypoint.positions().end());
                 }
-                record.timing = timingFor(record.jointNames, job.request.trajectory());
                 record.publishTrajectoryForImprovements = job.request.trajectory().publish_improvements();
+                // Limits are only looked up (for a URDF robot: parsed) when a trajectory can follow.
+                if ((isFinal && update.code() == v1::SUCCESS) || record.publishTrajectoryForImprovements)
+                {
+                    record.timing = timingFor(record.jointNames, job.request);
+                }
                 countFailures(mirror_.publish(record));
 
                 dds::StatusRecord status;
@@ -162,7 +185,7 @@ namespace gitstar
                                  timing::builtinArmAccelerationLimits());
         }
 
-        timing::JointLimitTable robotLimitsWithOverridesFile(const std::string &path)
+        timing::JointLimitTable readJointLimitOverrides(const std::string &path)
         {
             std::ifstream in(path);
             if (!in)
@@ -172,7 +195,7 @@ namespace gitstar
             const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
             try
             {
-                return withOverrides(builtinRobotLimits(), timing::parseJointLimitsYaml(text));
+                return timing::parseJointLimitsYaml(text);
             }
             catch (const std::invalid_argument &error)
             {

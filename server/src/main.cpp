@@ -200,10 +200,11 @@ int main(int argc, char **argv)
         mirror = gitstar::dds::startMirror(ddsFlags);
         if (mirror)
         {
+            const gitstar::timing::JointLimitTable overrides = ddsFlags.jointLimitsFile.empty()
+                                                                   ? gitstar::timing::JointLimitTable{}
+                                                                   : readJointLimitOverrides(ddsFlags.jointLimitsFile);
             mirrorBridge = std::make_unique<PlanMirrorBridge>(
-                *mirror, metrics,
-                ddsFlags.jointLimitsFile.empty() ? builtinRobotLimits()
-                                                 : robotLimitsWithOverridesFile(ddsFlags.jointLimitsFile));
+                *mirror, metrics, withOverrides(builtinRobotLimits(), overrides), overrides);
         }
     }
     catch (const std::exception &error)

@@ -386,6 +386,73 @@ TEST(DdsServerMirror, JointLimitsFileTightensTheTrajectory)
     std::remove(limitsPath.c_str());
 }
 
+TEST(DdsServerMirror, UrdfRobotsAreTimedWithTheirUrdfVelocitiesAndTheFilesAccelerations)
+{
+    // Two revolute joints about z, links along x; the URDF allows 1 rad/s for both.
+    const std::string urdf = R"(<?xml version="1.0"?>
+<robot name="planar_arm">
+  <link name="base"><collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision></link>
+  <link name="upper"><collision><origin xyz="0.25 0 0"/><geometry><box size="0.5 0.04 0.04"/></geometry></collision></link>
+  <link name="fore"><collision><origin xyz="0.2 0 0"/><geometry><box size="0.4 0.04 0.04"/></geometry></collision></link>
+  <joint name="shoulder" type="revolute"><parent link="base"/><child link="upper"/><axis xyz="0 0 1"/>
+    <limit lower="-3.2" upper="3.2" effort="1" velocity="1"/></joint>
+  <joint name="elbow" type="revolute"><parent link="upper"/><child link="fore"/><origin xyz="0.5 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-3.0" upper="3.0" effort="1" velocity="1"/></joint>
+</robot>)";
+    const std::string limitsPath = scratchPath("urdf_limits.yaml");
+    {
+        std::ofstream out(limitsPath);
+        out << "joint_limits:\n"
+            << "  shoulder: {has_acceleration_limits: true, max_acceleration: 2.0}\n"
+            << "  elbow: {has_velocity_limits: true, max_velocity: 0.6, has_acceleration_limits: true, "
+               "max_acceleration: 2.0}\n";
+    }
+    const int domain = testDomain(8);
+    std::vector<std::string> arguments = serverArguments(domain);
+    arguments.insert(arguments.end(), {"--dds-joint-limits", limitsPath});
+    ServerProcess server(arguments);
+    ASSERT_TRUE(server.started());
+    EchoProcess echo(domain, "rt/gitstar/joint_trajectory", 1, "urdf");
+    ASSERT_TRUE(echo.waitUntilMatched(90.0)) << "no match; echo log " << echo.logPath();
+
+    v1::PlanRequest request;
+    request.set_request_id("dds-urdf-" + std::to_string(getpid()));
+    request.mutable_scene()->set_name("empty");
+    request.mutable_robot()->set_urdf(urdf);
+    request.mutable_start_state()->add_positions(0.0);
+    request.mutable_start_state()->add_positions(0.0);
+    auto *goal = request.add_goals()->mutable_joint_configuration();
+    goal->add_positions(1.5);
+    goal->add_positions(-1.0);
+    request.set_allowed_planning_time(5.0);
+    request.set_planner_id("rrtconnect");
+    std::vector<v1::PlanUpdate> streamed;
+    const grpc::Status status = server.client().plan(request, streamed);
+    ASSERT_TRUE(status.ok()) << status.error_message();
+    ASSERT_EQ(streamed.back().code(), v1::SUCCESS) << streamed.back().message();
+
+    const nlohmann::json trajectory = echo.next(120.0);
+    ASSERT_FALSE(trajectory.is_null()) << "no trajectory; echo log " << echo.logPath();
+    EXPECT_EQ(trajectory.at("joint_names").get<std::vector<std::string>>(),
+              (std::vector<std::string>{"shoulder", "elbow"}));
+    const double limits[2] = {1.0, 0.6};
+    double fastest[2] = {0.0, 0.0};
+    for (const nlohmann::json &point : trajectory.at("points"))
+    {
+        const auto velocities = point.at("velocities").get<std::vector<double>>();
+        ASSERT_EQ(velocities.size(), 2u);
+        for (int j = 0; j < 2; ++j)
+        {
+            fastest[j] = std::max(fastest[j], std::abs(velocities[j]));
+            EXPECT_LE(std::abs(velocities[j]), limits[j] * (1.0 + 1e-9)) << "joint " << j;
+        }
+    }
+    EXPECT_GT(fastest[0] + fastest[1], 0.0);
+    EXPECT_EQ(trajectory.at("points").back().at("positions").get<std::vector<double>>(),
+              (std::vector<double>{1.5, -1.0}));
+    std::remove(limitsPath.c_str());
+}
+
 TEST(DdsServerMirror, MalformedJointLimitsFileStopsTheServerWithAClearError)
 {
     const std::string limitsPath = scratchPath("bad_limits.yaml");

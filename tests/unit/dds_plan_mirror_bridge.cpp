@@ -161,6 +161,39 @@ TEST(PlanMirrorBridge, RobotsWithoutKnownLimitsGetNoTiming)
     EXPECT_TRUE(bridge.timingFor(kArmJoints, {}).has_value());
 }
 
+TEST(PlanMirrorBridge, UrdfRobotsUseTheirUrdfVelocitiesAndTheOverridesAccelerations)
+{
+    const std::string urdf = R"(<?xml version="1.0"?>
+<robot name="two">
+  <link name="base"/><link name="a"/><link name="b"/>
+  <joint name="shoulder" type="revolute"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="1" velocity="1.5"/></joint>
+  <joint name="elbow" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="1" velocity="0.75"/></joint>
+</robot>)";
+    v1::PlanRequest request;
+    request.mutable_robot()->set_urdf(urdf);
+    request.mutable_trajectory()->set_velocity_scaling(0.5);
+    RecordingMirror mirror;
+    Metrics metrics = makeMetrics();
+
+    // URDF cannot state accelerations: without overrides there is nothing to time the path with.
+    PlanMirrorBridge withoutOverrides(mirror, metrics, builtinRobotLimits());
+    EXPECT_FALSE(withoutOverrides.timingFor({"shoulder", "elbow"}, request).has_value());
+
+    timing::JointLimitTable overrides;
+    overrides["shoulder"] = {0.0, 4.0};
+    overrides["elbow"] = {0.5, 3.0};
+    PlanMirrorBridge bridge(mirror, metrics, builtinRobotLimits(), overrides);
+    const auto timing = bridge.timingFor({"shoulder", "elbow"}, request);
+    ASSERT_TRUE(timing.has_value());
+    EXPECT_EQ(timing->limits.maxVelocity, (std::vector<double>{1.5, 0.5})) << "the URDF's, tightened by the file";
+    EXPECT_EQ(timing->limits.maxAcceleration, (std::vector<double>{4.0, 3.0}));
+    EXPECT_EQ(timing->scaling.velocity, 0.5);
+    // The built-in arm's table is not consulted for a request's own URDF.
+    EXPECT_FALSE(bridge.timingFor(kArmJoints, request).has_value());
+}
+
 TEST(PlanMirrorBridge, FinalStatesFollowTheResultCode)
 {
     RecordingMirror mirror;
@@ -223,14 +256,14 @@ TEST(PlanMirrorBridge, JointLimitsFileIsMoveItYamlAndErrorsNameTheFile)
         std::ofstream out(path);
         out << "joint_limits:\n  panda_joint7: {has_velocity_limits: true, max_velocity: 1.25}\n";
     }
-    EXPECT_EQ(robotLimitsWithOverridesFile(path).at("panda_joint7").maxVelocity, 1.25);
+    EXPECT_EQ(readJointLimitOverrides(path).at("panda_joint7").maxVelocity, 1.25);
     {
         std::ofstream out(path);
         out << "joint_limits:\n  panda_joint7: {has_velocity_limits: true, max_velocity: -2}\n";
     }
     try
     {
-        robotLimitsWithOverridesFile(path);
+        readJointLimitOverrides(path);
         ADD_FAILURE() << "a malformed file must be refused";
     }
     catch (const std::invalid_argument &error)
@@ -239,7 +272,7 @@ TEST(PlanMirrorBridge, JointLimitsFileIsMoveItYamlAndErrorsNameTheFile)
         EXPECT_NE(std::string(error.what()).find("panda_joint7"), std::string::npos) << error.what();
     }
     std::remove(path.c_str());
-    EXPECT_THROW(robotLimitsWithOverridesFile(path), std::invalid_argument);
+    EXPECT_THROW(readJointLimitOverrides(path), std::invalid_argument);
 }
 
 #endif  // __has_include("gitstar/dds/PlanMirror.h")

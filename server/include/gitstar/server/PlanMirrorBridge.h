@@ -24,17 +24,20 @@ namespace gitstar
         class PlanMirrorBridge
         {
         public:
-            /** robotLimits: velocity and acceleration limits by joint name (URDF values merged with overrides);
-                a plan whose joints are not all in it gets no trajectory. */
-            PlanMirrorBridge(dds::PlanMirror &mirror, Metrics &metrics, timing::JointLimitTable robotLimits);
+            /** robotLimits: the velocity and acceleration limits of the server's built-in robots by joint name
+                (URDF values merged with overrides). A request that brings its own URDF uses that URDF's velocity
+                limits with urdfOverrides on top (URDF has no acceleration limits, so they must come from there).
+                A plan with a joint that lacks either limit gets no trajectory. */
+            PlanMirrorBridge(dds::PlanMirror &mirror, Metrics &metrics, timing::JointLimitTable robotLimits,
+                             timing::JointLimitTable urdfOverrides = {});
 
             /** The PlanRunner observer: called on the planner thread after the update went to the stream. */
             void onUpdate(const PlanJob &job, const v1::PlanUpdate &update) noexcept;
 
-            /** Limits and scaling for a plan over these joints, or nothing when a joint has no known limits.
-                Scaling factors of 0 (unset) mean 1.0. */
+            /** Limits and scaling for a plan of this request over these joints, or nothing when a joint has no
+                known limits. Scaling factors of 0 (unset) mean 1.0. */
             std::optional<dds::TrajectoryTiming> timingFor(const std::vector<std::string> &jointNames,
-                                                           const v1::TrajectoryOptions &options) const;
+                                                           const v1::PlanRequest &request) const;
 
         private:
             void countFailures(std::uint32_t failures) noexcept;
@@ -42,6 +45,7 @@ namespace gitstar
             dds::PlanMirror &mirror_;
             Metrics &metrics_;
             timing::JointLimitTable robotLimits_;
+            timing::JointLimitTable urdfOverrides_;
             std::atomic<std::uint64_t> failures_{0};
         };
 
@@ -53,9 +57,9 @@ namespace gitstar
             deployment can tighten the model's limits; joints only in overrides are added. */
         timing::JointLimitTable withOverrides(timing::JointLimitTable base, const timing::JointLimitTable &overrides);
 
-        /** builtinRobotLimits() with the overrides of a MoveIt joint_limits.yaml file. Throws
-            std::invalid_argument naming the file (and the joint and field, when malformed). */
-        timing::JointLimitTable robotLimitsWithOverridesFile(const std::string &path);
+        /** The limits a MoveIt joint_limits.yaml file states. Throws std::invalid_argument naming the file (and
+            the joint and field, when malformed). */
+        timing::JointLimitTable readJointLimitOverrides(const std::string &path);
     }  // namespace server
 }  // namespace gitstar
 
