@@ -199,6 +199,14 @@ namespace gitstar
                 {
                     statistics_ = std::move(source);
                 }
+                /** From now on every update carries the statistics of this moment. */
+                void freezeStatistics()
+                {
+                    if (statistics_)
+                    {
+                        statistics_ = [frozen = statistics_()] { return frozen; };
+                    }
+                }
                 void setPlanningStarted() { planningStartedUnixNanos_ = unixNanos(); }
 
                 /** A candidate path from the planner. Emits it, holds it for the interval, or ignores it. */
@@ -326,17 +334,23 @@ namespace gitstar
                 return reals;
             }
 
-            /** Progress property "iterations ..." of a planner, if it has one. */
-            std::function<std::string()> iterationProperty(const ob::PlannerPtr &planner)
+            /** The planner's progress property whose name starts with prefix (e.g. "iterations"), if any. */
+            std::function<std::string()> progressProperty(const ob::PlannerPtr &planner, const std::string &prefix)
             {
                 for (const auto &[name, property] : planner->getPlannerProgressProperties())
                 {
-                    if (name.rfind("iterations", 0) == 0)
+                    if (name.rfind(prefix, 0) == 0)
                     {
                         return property;
                     }
                 }
                 return {};
+            }
+
+            /** Progress property "iterations ..." of a planner, if it has one. */
+            std::function<std::string()> iterationProperty(const ob::PlannerPtr &planner)
+            {
+                return progressProperty(planner, "iterations");
             }
 
             /** The request's 64-bit seed as the planners' 32-bit one; 0 (unseeded) stays 0 and no other seed
@@ -657,6 +671,25 @@ namespace gitstar
                     planner->params().setParam("seed", std::to_string(plannerSeed(job.request.seed())));
                 }
                 planner->clear();
+                // Our planners' samples bypass the space's counting sampler (OMPL's informed sampler allocates
+                // its own, a seeded one draws itself); they check each sample once, so their sampled-state
+                // checks count them. Read after clear(), which zeroes them.
+                auto sampledStates = planner->params().hasParam("seed")
+                                         ? progressProperty(planner, "state collision checks")
+                                         : std::function<std::string()>();
+                if (sampledStates)
+                {
+                    stream.setStatisticsSource(
+                        [=]
+                        {
+                            v1::PlanStatistics statistics;
+                            statistics.set_collision_checks(checks->load() - checksBefore);
+                            statistics.set_samples(parseCount(sampledStates()));
+                            statistics.set_iterations(iterations ? parseCount(iterations()) : 0);
+                            statistics.set_planner_time(secondsBetween(solveStarted, SteadyClock::now()));
+                            return statistics;
+                        });
+                }
                 planner->setProblemDefinition(pdef);
                 stream.setPlanningStarted();
                 planner->solve(ptc);
@@ -728,6 +761,8 @@ namespace gitstar
                                                                                     : "cancelled by the client";
                     }
                 }
+                // clear() zeroes the planners' counters (iterations, samples) and the FINAL update is sent after it.
+                stream.freezeStatistics();
                 planner->clear();
             }
             catch (v1::ResultCode early)

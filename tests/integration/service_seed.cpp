@@ -22,6 +22,13 @@ namespace
         std::vector<v1::PlanUpdate> updates;
         const auto status = client.plan(request, updates);
         EXPECT_TRUE(status.ok()) << status.error_message();
+        if (!updates.empty())
+        {
+            // Our planners sample outside the space's counting sampler; the count must still be reported.
+            EXPECT_GT(updates.back().statistics().samples(), 0u);
+            // The FINAL update comes after the planner is cleared for its next request; its counts survive.
+            EXPECT_GT(updates.back().statistics().iterations(), 0u);
+        }
         std::vector<double> costs;
         for (const auto &update : updates)
         {
