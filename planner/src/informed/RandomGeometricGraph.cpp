@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <typeinfo>
 
 #include <ompl/base/Goal.h>
 #include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/GeometricEquations.h>
 
 #include "gitstar/planner/informed/SeededPathLengthSampler.h"
@@ -35,8 +37,32 @@ namespace gitstar
         RandomGeometricGraph::RandomGeometricGraph(ompl::base::SpaceInformationPtr si, SearchFeatures *features)
             : si_(std::move(si)), features_(features), nn_(makeNearestNeighbours())
         {
+            const ompl::base::StateSpace &space = *si_->getStateSpace();
+            // Only OMPL's own class: a subclass may measure differently.
+            if (typeid(space) == typeid(ompl::base::RealVectorStateSpace))
+            {
+                realVectorDimension_ = space.getDimension();
+            }
             nn_->setDistanceFunction([this](const StateId &a, const StateId &b)
-                                     { return si_->distance(states_[a].raw, states_[b].raw); });
+                                     { return distance(states_[a].raw, states_[b].raw); });
+        }
+
+        double RandomGeometricGraph::distance(const ompl::base::State *a, const ompl::base::State *b) const
+        {
+            if (realVectorDimension_ == 0u)
+            {
+                return si_->distance(a, b);
+            }
+            // RealVectorStateSpace::distance's arithmetic, in its order, so results are bit-for-bit the same.
+            const double *x = a->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+            const double *y = b->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+            double sum = 0.0;
+            for (unsigned int d = 0u; d < realVectorDimension_; ++d)
+            {
+                const double difference = x[d] - y[d];
+                sum += difference * difference;
+            }
+            return std::sqrt(sum);
         }
 
         RandomGeometricGraph::~RandomGeometricGraph()
@@ -483,14 +509,14 @@ namespace gitstar
                 {
                     continue;
                 }
-                const double distance = si_->distance(state.raw, states_[other].raw);
-                if (state.nearest.size() >= capacity && !(distance < state.nearest.back().distance))
+                const double separation = distance(state.raw, states_[other].raw);
+                if (state.nearest.size() >= capacity && !(separation < state.nearest.back().distance))
                 {
                     continue;
                 }
-                const auto position = std::upper_bound(state.nearest.begin(), state.nearest.end(), distance,
+                const auto position = std::upper_bound(state.nearest.begin(), state.nearest.end(), separation,
                                                        [](double d, const Neighbour &n) { return d < n.distance; });
-                state.nearest.insert(position, makeNeighbour(id, other, distance));
+                state.nearest.insert(position, makeNeighbour(id, other, separation));
                 if (state.nearest.size() > capacity)
                 {
                     state.nearest.pop_back();
@@ -516,7 +542,7 @@ namespace gitstar
             {
                 if (other != id)
                 {
-                    state.nearest.push_back(makeNeighbour(id, other, si_->distance(state.raw, states_[other].raw)));
+                    state.nearest.push_back(makeNeighbour(id, other, distance(state.raw, states_[other].raw)));
                 }
             }
             if (useKNearest_ && state.nearest.size() >= k_ && k_ > 0u)
@@ -538,7 +564,7 @@ namespace gitstar
         {
             const ompl::base::State *a = states_[from].raw;
             const ompl::base::State *b = states_[to].raw;
-            return makeNeighbour(from, to, si_->distance(a, b));
+            return makeNeighbour(from, to, distance(a, b));
         }
 
         const EdgeRecord *RandomGeometricGraph::findEdge(StateId a, StateId b) const

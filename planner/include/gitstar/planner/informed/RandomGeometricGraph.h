@@ -139,8 +139,13 @@ namespace gitstar
             void updateNearest(StateId id);
             void queryNearest(StateId id);
             Neighbour makeNeighbour(StateId from, StateId to, double distance) const;
+            /** The space's distance. Nearest-neighbour queries are most of the calls, so in OMPL's own
+                RealVectorStateSpace it is computed here, with the space's arithmetic, without two virtual calls. */
+            double distance(const ompl::base::State *a, const ompl::base::State *b) const;
 
             ompl::base::SpaceInformationPtr si_;
+            /** The dimension when the space is exactly OMPL's RealVectorStateSpace, else 0. */
+            unsigned int realVectorDimension_{0u};
             SearchFeatures *features_;
             ompl::base::ProblemDefinitionPtr pdef_;
             ompl::base::OptimizationObjectivePtr objective_;
