@@ -5,6 +5,7 @@ find_package(gRPC CONFIG REQUIRED)
 set(GITSTAR_PROTO_FILES
     gitstar/v1/scene.proto
     gitstar/v1/planning.proto
+    gitstar/v1/evaluation.proto
     gitstar/v1/service.proto
     grpc/health/v1/health.proto)
 set(GITSTAR_PROTO_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "Root of the .proto files")

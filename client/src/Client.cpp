@@ -58,6 +58,14 @@ namespace gitstar
         return stub_->GetServerInfo(&context, v1::GetServerInfoRequest(), &info);
     }
 
+    grpc::Status Client::evaluate(const v1::EvaluateRequest &request, v1::EvaluateResponse &response,
+                                  double timeoutSeconds)
+    {
+        grpc::ClientContext context;
+        setDeadline(context, timeoutSeconds);
+        return stub_->Evaluate(&context, request, &response);
+    }
+
     grpc::Status Client::health(grpc::health::v1::HealthCheckResponse::ServingStatus &status,
                                 const std::string &service, double timeoutSeconds)
     {

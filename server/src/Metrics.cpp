@@ -114,7 +114,16 @@ namespace gitstar
                            .Name("gitstar_workers")
                            .Help("Planning worker threads")
                            .Register(*registry_)
-                           .Add({}))
+                           .Add({})),
+              evaluations_(prometheus::BuildCounter()
+                               .Name("gitstar_evaluations_total")
+                               .Help("RGP Evaluate calls by gRPC status")
+                               .Register(*registry_)),
+              evaluationRuns_(prometheus::BuildCounter()
+                                  .Name("gitstar_evaluation_runs_total")
+                                  .Help("Planner runs made for Evaluate calls")
+                                  .Register(*registry_)
+                                  .Add({}))
         {
         }
 
@@ -128,6 +137,12 @@ namespace gitstar
             // Family::Add is thread-safe, but keep the lookup-or-create and increment together for clarity.
             std::lock_guard<std::mutex> lock(requestsMutex_);
             requests_.Add({{"planner", planner}, {"code", code}}).Increment();
+        }
+
+        void Metrics::countEvaluation(const std::string &code)
+        {
+            std::lock_guard<std::mutex> lock(requestsMutex_);
+            evaluations_.Add({{"code", code}}).Increment();
         }
 
         double Metrics::residentMemoryBytes()

@@ -218,7 +218,11 @@ namespace gitstar
 
         PlanningService::PlanningService(ServiceSettings settings, WorkerPool &pool, SceneCache &cache,
                                          Metrics &metrics)
-            : settings_(std::move(settings)), pool_(pool), cache_(cache), metrics_(metrics)
+            : settings_(std::move(settings)),
+              pool_(pool),
+              cache_(cache),
+              metrics_(metrics),
+              evaluations_(EvaluationLimits{settings_.limits.maxBudget, settings_.maxEvaluationRuns}, pool, metrics)
         {
             if (settings_.defaultPlanner.empty())
             {
@@ -345,6 +349,13 @@ namespace gitstar
             response->set_max_message_bytes(settings_.maxMessageBytes);
             response->set_scene_cache_bytes(cache_.budget());
             return finishUnary(context, grpc::Status::OK);
+        }
+
+        grpc::ServerUnaryReactor *PlanningService::Evaluate(grpc::CallbackServerContext *context,
+                                                            const v1::EvaluateRequest *request,
+                                                            v1::EvaluateResponse *response)
+        {
+            return evaluations_.start(context, request, response);
         }
 
         grpc::Status PlanningService::resolve(const v1::PlanRequest &request, PlanJob &job)
@@ -596,12 +607,13 @@ namespace gitstar
             {
                 session->cancel(reason);
             }
+            evaluations_.cancelAll();
         }
 
         std::size_t PlanningService::activeStreams() const
         {
             std::lock_guard<std::mutex> lock(sessionsMutex_);
-            return sessions_.size();
+            return sessions_.size() + evaluations_.active();
         }
     }  // namespace server
 }  // namespace gitstar

@@ -25,6 +25,26 @@ namespace gitstar
 
         bool WorkerPool::trySubmit(PlanSessionPtr session)
         {
+            return admit({std::move(session), nullptr});
+        }
+
+        bool WorkerPool::trySubmitTask(PoolTaskPtr task)
+        {
+            return admit({nullptr, std::move(task)});
+        }
+
+        bool WorkerPool::withdraw(const PlanSessionPtr &session)
+        {
+            return remove(session.get(), nullptr);
+        }
+
+        bool WorkerPool::withdrawTask(const PoolTaskPtr &task)
+        {
+            return remove(nullptr, task.get());
+        }
+
+        bool WorkerPool::admit(Entry entry)
+        {
             {
                 std::lock_guard<std::mutex> lock(mutex_);
                 // Idle workers take jobs at once, so the queue may hold one job per idle worker on top of its depth.
@@ -33,18 +53,20 @@ namespace gitstar
                 {
                     return false;
                 }
-                queue_.push_back(std::move(session));
+                queue_.push_back(std::move(entry));
             }
             wake_.notify_one();
             notifyLoad();
             return true;
         }
 
-        bool WorkerPool::withdraw(const PlanSessionPtr &session)
+        bool WorkerPool::remove(const PlanSession *session, const PoolTask *task)
         {
             {
                 std::lock_guard<std::mutex> lock(mutex_);
-                auto it = std::find(queue_.begin(), queue_.end(), session);
+                auto it = std::find_if(queue_.begin(), queue_.end(),
+                                       [&](const Entry &entry)
+                                       { return entry.session.get() == session && entry.task.get() == task; });
                 if (it == queue_.end())
                 {
                     return false;
@@ -103,7 +125,7 @@ namespace gitstar
         {
             for (;;)
             {
-                PlanSessionPtr session;
+                Entry entry;
                 {
                     std::unique_lock<std::mutex> lock(mutex_);
                     wake_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
@@ -111,14 +133,21 @@ namespace gitstar
                     {
                         return;
                     }
-                    session = std::move(queue_.front());
+                    entry = std::move(queue_.front());
                     queue_.pop_front();
                     ++running_;
                 }
                 notifyLoad();
                 try
                 {
-                    runner->run(session);
+                    if (entry.session)
+                    {
+                        runner->run(entry.session);
+                    }
+                    else
+                    {
+                        entry.task->run();
+                    }
                 }
                 catch (...)
                 {

@@ -41,6 +41,7 @@ namespace
         std::size_t queueDepth{16};
         std::size_t sceneCacheBytes{256u << 20};
         double maxBudget{60.0};
+        std::size_t maxEvaluationRuns{100};
         std::size_t maxMessageBytes{4u << 20};
         double gracePeriod{5.0};
         std::string logLevel{"info"};
@@ -100,6 +101,11 @@ int main(int argc, char **argv)
         ->capture_default_str();
     app.add_option("--max-budget", options.maxBudget, "Largest allowed_planning_time a request may ask for, in s")
         ->envname("GITSTAR_MAX_BUDGET")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--max-evaluation-runs", options.maxEvaluationRuns,
+                   "Most runs (seeds) one Evaluate call of the RGP trainer may ask for")
+        ->envname("GITSTAR_MAX_EVALUATION_RUNS")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
     app.add_option("--max-message-bytes", options.maxMessageBytes,
@@ -234,6 +240,7 @@ int main(int argc, char **argv)
     settings.limits.maxBudget = options.maxBudget;
     settings.defaultPlanner = options.defaultPlanner;
     settings.maxMessageBytes = options.maxMessageBytes;
+    settings.maxEvaluationRuns = options.maxEvaluationRuns;
     PlanningService service(settings, pool, cache, metrics);
 
     std::unique_ptr<prometheus::Exposer> exposer;

@@ -1,7 +1,6 @@
 #include "gitstar/planner/rgp/LocalEvaluator.h"
 
 #include <atomic>
-#include <cstdio>
 #include <stdexcept>
 #include <thread>
 
@@ -11,14 +10,6 @@ namespace gitstar
     {
         namespace
         {
-            std::string problemKey(const problems::ProblemSpec &spec)
-            {
-                char resolution[32];
-                std::snprintf(resolution, sizeof(resolution), "%.17g", spec.resolution);
-                return spec.name + "/" + std::to_string(spec.dimension) + "/" + std::to_string(spec.instance) + "/" +
-                       resolution;
-            }
-
             /** One run of one job. */
             struct Task
             {
@@ -41,33 +32,10 @@ namespace gitstar
                    (options_.workers == 1u ? "" : "s");
         }
 
-        problems::ProblemPtr LocalEvaluator::problemFor(const ProblemEntry &entry)
-        {
-            const std::string key = problemKey(entry.spec);
-            std::lock_guard<std::mutex> lock(mutex_);
-            auto found = problems_.find(key);
-            if (found == problems_.end())
-            {
-                found = problems_.emplace(key, problems::makeProblem(entry.spec)).first;
-            }
-            return found->second;
-        }
-
-        std::string LocalEvaluator::plannerName(const EvaluationJob &job)
-        {
-            if (job.heuristic.empty())
-            {
-                return job.planner;
-            }
-            // GIT* reads a bare word such as "h_t" as a built-in name or a file; parentheses make it text.
-            const bool bareWord = job.heuristic.find_first_of("()+-*/,") == std::string::npos;
-            return job.planner + ":" + (bareWord ? "(" + job.heuristic + ")" : job.heuristic);
-        }
-
         std::vector<EvaluationOutcome> LocalEvaluator::evaluate(const std::vector<EvaluationJob> &jobs)
         {
             std::vector<EvaluationOutcome> outcomes(jobs.size());
-            std::vector<bench::RunRequest> requests(jobs.size());
+            std::vector<PreparedJob> prepared(jobs.size());
             std::vector<std::vector<bench::RunResult>> results(jobs.size());
             std::vector<Task> tasks;
             // Problems and names are prepared up front, on this thread, so that a bad job fails alone and the
@@ -76,13 +44,7 @@ namespace gitstar
             {
                 try
                 {
-                    if (jobs[j].seeds.empty())
-                    {
-                        throw std::invalid_argument("a job needs at least one seed");
-                    }
-                    requests[j].problem = problemFor(jobs[j].problem);
-                    requests[j].planner = plannerName(jobs[j]);
-                    requests[j].budget = jobs[j].problem.budget;
+                    prepared[j] = prepareJob(jobs[j], problems_);
                     results[j].resize(jobs[j].seeds.size());
                     for (std::size_t r = 0u; r < jobs[j].seeds.size(); ++r)
                     {
@@ -105,11 +67,9 @@ namespace gitstar
                 for (std::size_t t = next++; t < tasks.size(); t = next++)
                 {
                     const Task &task = tasks[t];
-                    bench::RunRequest request = requests[task.job];
-                    request.seed = jobs[task.job].seeds[task.run];
                     try
                     {
-                        results[task.job][task.run] = runner.run(request);
+                        results[task.job][task.run] = runJobSeed(runner, prepared[task.job], task.run);
                     }
                     catch (const std::exception &error)
                     {

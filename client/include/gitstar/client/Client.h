@@ -57,6 +57,10 @@ namespace gitstar
         grpc::Status plan(const v1::PlanRequest &request, std::vector<v1::PlanUpdate> &updates,
                           const PlanOptions &options = PlanOptions());
 
+        /** Runs one RGP evaluation job (docs/training.md). */
+        grpc::Status evaluate(const v1::EvaluateRequest &request, v1::EvaluateResponse &response,
+                              double timeoutSeconds);
+
         const std::shared_ptr<grpc::Channel> &channel() const { return channel_; }
 
     private:

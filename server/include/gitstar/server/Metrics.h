@@ -34,6 +34,10 @@ namespace gitstar
                 name (INVALID_ARGUMENT, RESOURCE_EXHAUSTED...) for refused ones. */
             void countPlanRequest(const std::string &planner, const std::string &code);
 
+            /** One finished or refused Evaluate call, by gRPC status name. */
+            void countEvaluation(const std::string &code);
+            void countEvaluationRuns(double runs) { evaluationRuns_.Increment(runs); }
+
             void observePlanDuration(double seconds) { planDuration_.Observe(seconds); }
             void observeTimeToFirstSolution(double seconds) { timeToFirst_.Observe(seconds); }
             void countUpdatesStreamed(double updates) { updatesStreamed_.Increment(updates); }
@@ -61,6 +65,8 @@ namespace gitstar
             prometheus::Gauge &inflight_;
             prometheus::Gauge &queueDepth_;
             prometheus::Gauge &workers_;
+            prometheus::Family<prometheus::Counter> &evaluations_;
+            prometheus::Counter &evaluationRuns_;
             std::mutex requestsMutex_;
         };
     }  // namespace server

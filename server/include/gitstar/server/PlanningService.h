@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "gitstar/planner/problems/Problem.h"
+#include "gitstar/server/EvaluationCalls.h"
 #include "gitstar/server/LruByteCache.h"
 #include "gitstar/server/Metrics.h"
 #include "gitstar/server/PlanSession.h"
@@ -31,6 +32,8 @@ namespace gitstar
             RequestLimits limits;
             std::string defaultPlanner;
             std::size_t maxMessageBytes{4u << 20};
+            /** Most runs (seeds) one Evaluate call may ask for; its budget is bounded by limits.maxBudget. */
+            std::size_t maxEvaluationRuns{100u};
         };
 
         /** Built-in problems by (name, dimension, instance), built once and shared by every request. */
@@ -67,14 +70,20 @@ namespace gitstar
             grpc::ServerUnaryReactor *GetServerInfo(grpc::CallbackServerContext *context,
                                                     const v1::GetServerInfoRequest *request,
                                                     v1::ServerInfo *response) override;
+            grpc::ServerUnaryReactor *Evaluate(grpc::CallbackServerContext *context, const v1::EvaluateRequest *request,
+                                               v1::EvaluateResponse *response) override;
 
-            /** From now on, new plans are refused with UNAVAILABLE. */
-            void beginDrain() { draining_ = true; }
+            /** From now on, new plans and evaluations are refused with UNAVAILABLE. */
+            void beginDrain()
+            {
+                draining_ = true;
+                evaluations_.beginDrain();
+            }
 
             /** Tells every running or queued plan to stop; each still gets its FINAL update. */
             void cancelAll(CancelReason reason);
 
-            /** Plan streams gRPC has not finished with yet. */
+            /** Plan streams and Evaluate calls gRPC has not finished with yet. */
             std::size_t activeStreams() const;
 
             /** Resolves a validated request into a job, or returns the status to refuse it with. Public for tests. */
@@ -97,6 +106,7 @@ namespace gitstar
             ProblemCatalog problems_;
             /** Parsed URDF robots with their scene's library geometry: 64 MiB beyond the scene cache. */
             UrdfWorldCache urdfWorlds_{std::size_t{64} << 20u};
+            EvaluationCalls evaluations_;
             std::atomic<bool> draining_{false};
             mutable std::mutex sessionsMutex_;
             std::set<PlanSessionPtr> sessions_;

@@ -24,6 +24,18 @@ namespace gitstar
             virtual void run(const PlanSessionPtr &session) = 0;
         };
 
+        /** Work other than a plan, e.g. an RGP evaluation job; it runs on a worker thread and counts against the
+            admission queue exactly like a plan. */
+        class PoolTask
+        {
+        public:
+            virtual ~PoolTask() = default;
+            /** Called on a worker's thread; must report its own failures. */
+            virtual void run() = 0;
+        };
+
+        using PoolTaskPtr = std::shared_ptr<PoolTask>;
+
         /** A fixed set of planning threads and a bounded admission queue. Admission never waits: a request is
             either queued or refused, so a full server answers RESOURCE_EXHAUSTED instead of piling up calls. */
         class WorkerPool
@@ -49,6 +61,10 @@ namespace gitstar
             /** Takes a job back out of the queue if no worker has started it; returns true if it was removed. */
             bool withdraw(const PlanSessionPtr &session);
 
+            /** The same for work that is not a plan. */
+            bool trySubmitTask(PoolTaskPtr task);
+            bool withdrawTask(const PoolTaskPtr &task);
+
             /** Stops admitting, lets workers finish what was admitted, and joins them. Idempotent. */
             void stop();
 
@@ -58,6 +74,15 @@ namespace gitstar
             std::size_t running() const;
 
         private:
+            /** One of session or task is set. */
+            struct Entry
+            {
+                PlanSessionPtr session;
+                PoolTaskPtr task;
+            };
+
+            bool admit(Entry entry);
+            bool remove(const PlanSession *session, const PoolTask *task);
             void workerLoop(unsigned int index, std::unique_ptr<JobRunner> runner);
             void notifyLoad();
 
@@ -65,7 +90,7 @@ namespace gitstar
             const std::size_t queueDepth_;
             mutable std::mutex mutex_;
             std::condition_variable wake_;
-            std::deque<PlanSessionPtr> queue_;
+            std::deque<Entry> queue_;
             std::size_t running_{0};
             bool stopping_{false};
             std::vector<std::thread> threads_;

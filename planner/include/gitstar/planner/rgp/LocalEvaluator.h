@@ -8,6 +8,7 @@
 
 #include "gitstar/planner/bench/Runner.h"
 #include "gitstar/planner/rgp/Evaluator.h"
+#include "gitstar/planner/rgp/JobExecution.h"
 
 namespace gitstar
 {
@@ -17,6 +18,7 @@ namespace gitstar
             job is one task; tasks are handed out in job and seed order and the metrics are summarised per job
             after all have finished.
 
+            Jobs are checked and run by the functions of JobExecution.h, which the server's Evaluate RPC uses too.
             A candidate is named to PlannerFactory as "<planner>:<heuristic text>" (GIT* resolves heuristic text
             as well as built-in names and files), so the trainer needs nothing but the names PlannerFactory
             knows, exactly like gitstar-bench and the server.
@@ -41,15 +43,11 @@ namespace gitstar
             std::string describe() const override;
 
             /** The PlannerFactory name that runs a job's planner (with its heuristic, if it has one). */
-            static std::string plannerName(const EvaluationJob &job);
+            static std::string plannerName(const EvaluationJob &job) { return plannerNameFor(job); }
 
         private:
-            /** The problem for an entry, built once and shared by all runs (problems are immutable). */
-            problems::ProblemPtr problemFor(const ProblemEntry &entry);
-
             Options options_;
-            std::mutex mutex_;
-            std::map<std::string, problems::ProblemPtr> problems_;
+            ProblemCache problems_;
         };
     }  // namespace rgp
 }  // namespace gitstar
