@@ -9,6 +9,17 @@ target_include_directories(gitstar_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_link_libraries(gitstar_client PUBLIC gitstar_proto gRPC::grpc++)
 gitstar_target_defaults(gitstar_client)
 
+# The RGP trainer's remote evaluator (gitstar-train --servers): it needs gRPC, so it lives here and not in
+# gitstar::planner; gitstar-train links it when the service is built.
+add_library(gitstar_rgp_remote STATIC src/RemoteEvaluator.cpp)
+target_include_directories(gitstar_rgp_remote PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(gitstar_rgp_remote PUBLIC gitstar_client gitstar::planner)
+gitstar_target_defaults(gitstar_rgp_remote)
+if(TARGET gitstar-train)
+  target_link_libraries(gitstar-train PRIVATE gitstar_rgp_remote)
+  target_compile_definitions(gitstar-train PRIVATE GITSTAR_HAVE_REMOTE_EVALUATION=1)
+endif()
+
 add_executable(gitstar apps/gitstar_cli.cpp apps/ConnectionFlags.cpp)
 target_link_libraries(gitstar PRIVATE gitstar_client CLI11::CLI11 nlohmann_json::nlohmann_json)
 # dds-echo shares server/dds's subscriber when that library is built (server/ is configured before client/).

@@ -14,7 +14,7 @@ function(gitstar_add_test_folder label)
     add_executable(${_target} ${_source})
     target_link_libraries(${_target} PRIVATE gitstar::planner GTest::gtest GTest::gmock GTest::gtest_main)
     # Service pieces, when built, are available to every test.
-    foreach(_lib gitstar_client gitstar_server_core gitstar_dds)
+    foreach(_lib gitstar_client gitstar_rgp_remote gitstar_server_core gitstar_dds)
       if(GITSTAR_BUILD_SERVICE AND TARGET ${_lib})
         target_link_libraries(${_target} PRIVATE ${_lib})
       endif()

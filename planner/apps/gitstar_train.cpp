@@ -16,6 +16,10 @@
 #include "gitstar/planner/rgp/Trainer.h"
 #include "gitstar/planner/rgp/TrainingReport.h"
 
+#ifdef GITSTAR_HAVE_REMOTE_EVALUATION
+#include "gitstar/client/RemoteEvaluator.h"
+#endif
+
 namespace
 {
     namespace fs = std::filesystem;
@@ -59,6 +63,8 @@ int main(int argc, char **argv)
     std::string resume;
     std::size_t workers = 1u;
     std::string servers;
+    std::size_t serverSlots = 0u;
+    double serversWait = 600.0;
     std::string problems;
     std::string validation;
     double budgetHours = 0.0;
@@ -74,7 +80,13 @@ int main(int argc, char **argv)
     app.add_option("--seed", options.seed, "Seed of the GP's random numbers");
     app.add_option("--resume", resume, "Continue from the newest checkpoint in this directory (or a checkpoint file)");
     app.add_option("--workers", workers, "Local worker threads")->check(CLI::PositiveNumber);
-    app.add_option("--servers", servers, "Comma-separated gitstar-server addresses for remote evaluation");
+    app.add_option("--servers", servers,
+                   "Comma-separated gitstar-server addresses (host:port or dns:///name:port): evaluate on them "
+                   "through the Evaluate RPC instead of local threads");
+    app.add_option("--server-slots", serverSlots,
+                   "Evaluate calls in flight per --servers address (default 0: the server's worker count)");
+    app.add_option("--servers-wait", serversWait, "Seconds to keep retrying while no server completes a job, then fail")
+        ->check(CLI::PositiveNumber);
     app.add_option("--problems", problems,
                    "Training segments: ';' between segments, ',' between problems, e.g. "
                    "'DW-R4,RR-R4#1,GE-R4;DW-R8@0.3' (default: the paper's R^4 and R^8 suite)");
@@ -104,12 +116,14 @@ int main(int argc, char **argv)
 
     try
     {
+#ifndef GITSTAR_HAVE_REMOTE_EVALUATION
         if (!servers.empty())
         {
             throw std::invalid_argument(
-                "--servers: remote evaluation is not available in this build yet; use "
-                "--workers for local threads");
+                "--servers: this gitstar-train was built without the service (GITSTAR_BUILD_SERVICE=OFF), so it "
+                "cannot evaluate remotely; use --workers for local threads");
         }
+#endif
         fs::create_directories(fs::path(out) / "checkpoints");
         TrainingSet trainingSet = TrainingSet::paperDefault(budgetScale);
         if (!problems.empty())
@@ -144,9 +158,25 @@ int main(int argc, char **argv)
                       << std::endl;
         }
 
-        LocalEvaluator::Options evaluatorOptions;
-        evaluatorOptions.workers = workers;
-        LocalEvaluator evaluator(evaluatorOptions);
+        std::unique_ptr<Evaluator> evaluatorOwner;
+        if (servers.empty())
+        {
+            LocalEvaluator::Options local;
+            local.workers = workers;
+            evaluatorOwner = std::make_unique<LocalEvaluator>(local);
+        }
+#ifdef GITSTAR_HAVE_REMOTE_EVALUATION
+        else
+        {
+            RemoteEvaluator::Options remote;
+            remote.servers = RemoteEvaluator::parseServers(servers);
+            remote.slots = serverSlots;
+            remote.giveUpAfterSeconds = serversWait;
+            remote.log = [](const std::string &text) { std::cerr << "gitstar-train: " << text << std::endl; };
+            evaluatorOwner = std::make_unique<RemoteEvaluator>(remote);
+        }
+#endif
+        Evaluator &evaluator = *evaluatorOwner;
         Trainer trainer(options, trainingSet, evaluator);
         if (resumedState)
         {
