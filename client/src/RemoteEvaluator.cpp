@@ -24,6 +24,13 @@ namespace gitstar
                 return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(value));
             }
 
+            std::string secondsText(double value)
+            {
+                std::ostringstream text;
+                text << value << " s";
+                return text.str();
+            }
+
             std::shared_ptr<grpc::Channel> makeChannel(const std::string &address)
             {
                 grpc::ChannelArguments arguments;
@@ -382,7 +389,7 @@ namespace gitstar
                             {
                                 say("server " + server.address + " is down after " +
                                     std::to_string(server.consecutiveFailures) + " failures (" + result.message +
-                                    "); retrying it in " + std::to_string(server.retryDelay) + " s");
+                                    "); retrying it in " + secondsText(server.retryDelay));
                             }
                             server.down = true;
                             server.statistics.down = true;

@@ -1,7 +1,9 @@
 # gitstar-train in the server image. Index i writes /out/seed-i and uses seed i+1; a restarted pod resumes from
-# its newest checkpoint. Once gitstar-train supports remote evaluation, replace --workers by
-#   --servers=dns:///gitstar-server-headless.gitstar.svc.cluster.local:50051
-# and give the trainer pods 1 CPU: the planning fleet then does the evaluations.
+# its newest checkpoint. By default each trainer evaluates on the planning fleet (the base Deployment) through the
+# Evaluate RPC: --servers points at the headless Service, whose DNS name resolves to every ready pod, and the
+# trainer keeps GITSTAR_TRAIN_SERVER_SLOTS calls in flight over them (about pods x workers; more only queue, and
+# the queue-depth HPA then adds pods). A lost pod's jobs are retried on the others. Set GITSTAR_TRAIN_SERVERS to ""
+# to evaluate on the trainer pod's own CPUs instead (then raise its CPU limit: --workers follows it).
 apiVersion: batch/v1
 kind: Job
 metadata:
@@ -37,8 +39,12 @@ spec:
             - |
               set -eu
               out="/out/seed-${JOB_COMPLETION_INDEX}"
-              set -- --out "$out" --seed "$((JOB_COMPLETION_INDEX + 1))" --workers "$GITSTAR_CPU_LIMIT" \
-                --budget-hours "$GITSTAR_TRAIN_BUDGET_HOURS"
+              set -- --out "$out" --seed "$((JOB_COMPLETION_INDEX + 1))" --budget-hours "$GITSTAR_TRAIN_BUDGET_HOURS"
+              if [ -n "$GITSTAR_TRAIN_SERVERS" ]; then
+                set -- "$@" --servers "$GITSTAR_TRAIN_SERVERS" --server-slots "$GITSTAR_TRAIN_SERVER_SLOTS"
+              else
+                set -- "$@" --workers "$GITSTAR_CPU_LIMIT"
+              fi
               if ls "$out"/checkpoints/* >/dev/null 2>&1; then set -- "$@" --resume "$out"; fi
               exec /usr/local/bin/gitstar-train "$@"
           env:
@@ -54,13 +60,18 @@ spec:
                   divisor: "1"
             - name: GITSTAR_TRAIN_BUDGET_HOURS
               value: "6"
+            - name: GITSTAR_TRAIN_SERVERS
+              value: dns:///gitstar-server-headless.gitstar.svc.cluster.local:50051
+            - name: GITSTAR_TRAIN_SERVER_SLOTS
+              value: "8"
+          # Enough for the GP and the RPCs; the fleet does the planning.
           resources:
             requests:
-              cpu: "4"
-              memory: 4Gi
+              cpu: "1"
+              memory: 1Gi
             limits:
-              cpu: "4"
-              memory: 4Gi
+              cpu: "1"
+              memory: 1Gi
           securityContext:
             runAsNonRoot: true
             allowPrivilegeEscalation: false
