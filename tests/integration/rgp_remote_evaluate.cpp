@@ -145,8 +145,10 @@ namespace
 
         // EIT*'s first solution is a function of the seed (its course repeats; only how far it gets in the budget
         // depends on time), so with one run at a time on each side the initial costs and the success rate must
-        // agree exactly between the server and the trainer's local evaluator.
-        const rgp::EvaluationJob job{"eitstar", "", rgp::problemFromLabel("DW-R4@0.3"), {1u, 2u, 3u}};
+        // agree between the server and the trainer's local evaluator. Only to within the 6 digits of the
+        // planner's "best cost" property: the runner sees a solution first through that text or through the
+        // exact solution callback, whichever comes first.
+        const rgp::EvaluationJob job{"eitstar", "", rgp::problemFromLabel("DW-R4@0.5"), {1u, 2u, 3u}};
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         rgp::RemoteEvaluator::Options remoteOptions;
         remoteOptions.servers = {server.address()};
@@ -165,7 +167,14 @@ namespace
         for (const rgp::Metric metric :
              {rgp::Metric::InitialCostMin, rgp::Metric::InitialCostMedian, rgp::Metric::InitialCostMax})
         {
-            EXPECT_EQ(r[metric], l[metric]) << rgp::metricName(metric);
+            if (std::isinf(l[metric]) || std::isinf(r[metric]))
+            {
+                EXPECT_EQ(r[metric], l[metric]) << rgp::metricName(metric);
+            }
+            else
+            {
+                EXPECT_NEAR(r[metric], l[metric], 1e-5 * std::max(1.0, std::abs(l[metric]))) << rgp::metricName(metric);
+            }
         }
 
         // The response's own metrics are the summary of its runs, in the trainer's column order.
