@@ -149,6 +149,9 @@ namespace gitstar
             bool down{false};
             Clock::time_point downUntil{};
             Clock::time_point busyUntil{};
+            /** After a RESOURCE_EXHAUSTED while our own calls were running there: what it took, for a while. */
+            std::size_t capacity{0u};
+            Clock::time_point capacityUntil{};
             double retryDelay{1.0};
             ServerStatistics statistics;
         };
@@ -199,6 +202,8 @@ namespace gitstar
 
         private:
             static constexpr std::size_t kNoServer = static_cast<std::size_t>(-1);
+            /** How long a server's observed capacity limits the calls sent to it. */
+            static constexpr double kCapacityMemorySeconds = 2.0;
 
             struct Choice
             {
@@ -217,7 +222,9 @@ namespace gitstar
                     // One probing call once the retry time has come.
                     return now >= server.downUntil && server.inFlight == 0u;
                 }
-                return server.inFlight < server.slots;
+                const std::size_t limit =
+                    now < server.capacityUntil ? std::min(server.slots, server.capacity) : server.slots;
+                return server.inFlight < limit;
             }
 
             /** The first pending job that some server can take, and the least loaded such server, preferring
@@ -355,7 +362,17 @@ namespace gitstar
                         return;
                     case CallKind::Busy:
                         ++server.statistics.busy;
-                        server.busyUntil = now + seconds(options.busyRestSeconds);
+                        if (server.inFlight > 0u)
+                        {
+                            // Full with our own calls: send no more than it runs now, and test again later.
+                            server.capacity = server.inFlight;
+                            server.capacityUntil = now + seconds(kCapacityMemorySeconds);
+                        }
+                        else
+                        {
+                            // Full with other clients' work: leave it alone briefly.
+                            server.busyUntil = now + seconds(options.busyRestSeconds);
+                        }
                         break;
                     case CallKind::Refused:
                     {

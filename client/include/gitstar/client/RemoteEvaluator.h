@@ -30,9 +30,10 @@ namespace gitstar
             Each job is one call. Calls are spread over the servers, least outstanding first, with at most
             `slots` calls in flight per server. A call that fails (UNAVAILABLE, a deadline of
             deadlineOverheadSeconds + deadlineSlack × runs × budget, any other transport or server error, or an
-            answer that does not match the job) is retried, on another server when one is free; RESOURCE_EXHAUSTED
-            sends the job elsewhere and rests that server briefly. After failuresBeforeDown consecutive failures a
-            server is down; it is tried again (one probing call) after retryDelay, which doubles up to
+            answer that does not match the job) is retried, on another server when one is free. RESOURCE_EXHAUSTED
+            sends the job elsewhere; the server then gets no more calls than it was running for us (for 2 s), or
+            none for busyRestSeconds if it was full with other clients' work. After failuresBeforeDown consecutive
+           failures a server is down; it is tried again (one probing call) after retryDelay, which doubles up to
             maxRetryDelay while it keeps failing. So a lost server never loses a generation: its jobs are rerun
             elsewhere. If no server completes a job for giveUpAfter seconds, evaluate() throws
             RemoteEvaluationError.
