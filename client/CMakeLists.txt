@@ -16,6 +16,9 @@ target_include_directories(gitstar_rgp_remote PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(gitstar_rgp_remote PUBLIC gitstar_client gitstar::planner)
 gitstar_target_defaults(gitstar_rgp_remote)
 if(TARGET gitstar-train)
+  # With the CLI's transport-security flags (--tls-ca, --token-file, ...), for a fleet that requires them.
+  target_sources(gitstar-train PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/apps/ConnectionFlags.cpp)
+  target_include_directories(gitstar-train PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/apps)
   target_link_libraries(gitstar-train PRIVATE gitstar_rgp_remote)
   target_compile_definitions(gitstar-train PRIVATE GITSTAR_HAVE_REMOTE_EVALUATION=1)
 endif()

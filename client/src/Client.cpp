@@ -63,6 +63,7 @@ namespace gitstar
     {
         grpc::ClientContext context;
         setDeadline(context, timeoutSeconds);
+        prepare(context);
         return stub_->Evaluate(&context, request, &response);
     }
 

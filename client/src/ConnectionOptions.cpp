@@ -62,6 +62,10 @@ namespace gitstar
         grpc::ChannelArguments arguments;
         // Plans stream large paths back; the server bounds what it accepts, the client accepts what it asked.
         arguments.SetMaxReceiveMessageSize(-1);
+        if (!options.loadBalancingPolicy.empty())
+        {
+            arguments.SetLoadBalancingPolicyName(options.loadBalancingPolicy);
+        }
         const std::string token = tokenOf(options);
         const std::string authorization = token.empty() ? "" : "Bearer " + token;
 

@@ -31,15 +31,6 @@ namespace gitstar
                 return text.str();
             }
 
-            std::shared_ptr<grpc::Channel> makeChannel(const std::string &address)
-            {
-                grpc::ChannelArguments arguments;
-                // A DNS name of a headless service resolves to every pod; spread the calls over all of them.
-                arguments.SetLoadBalancingPolicyName("round_robin");
-                arguments.SetMaxReceiveMessageSize(-1);
-                return grpc::CreateCustomChannel(address, grpc::InsecureChannelCredentials(), arguments);
-            }
-
             v1::EvaluateRequest requestFor(const EvaluationJob &job, std::size_t index, std::size_t attempt)
             {
                 v1::EvaluateRequest request;
@@ -522,7 +513,10 @@ namespace gitstar
             {
                 auto server = std::make_unique<Server>();
                 server->address = address;
-                server->client = std::make_unique<Client>(makeChannel(address));
+                ConnectionOptions connection = options_.connection;
+                // A DNS name of a headless Service resolves to every pod; spread the calls over all of them.
+                connection.loadBalancingPolicy = "round_robin";
+                server->client = std::make_unique<Client>(address, connection);
                 server->retryDelay = options_.retryDelaySeconds;
                 server->slots = options_.slots;
                 if (server->slots == 0u)

@@ -17,6 +17,7 @@
 #include "gitstar/planner/rgp/TrainingReport.h"
 
 #ifdef GITSTAR_HAVE_REMOTE_EVALUATION
+#include "ConnectionFlags.h"
 #include "gitstar/client/RemoteEvaluator.h"
 #endif
 
@@ -105,6 +106,10 @@ int main(int argc, char **argv)
     app.add_option("--max-depth", options.variation.maxDepth, "Maximum tree depth of generated and varied trees");
     app.add_option("--baseline", options.fitness.baselinePlanner, "Baseline planner (PlannerFactory name)");
     app.add_option("--candidate", options.fitness.candidatePlanner, "Planner that takes the candidate heuristics");
+#ifdef GITSTAR_HAVE_REMOTE_EVALUATION
+    gitstar::ConnectionOptions connection;
+    gitstar::cli::addConnectionFlags(app, connection);
+#endif
     app.add_flag("--no-simplify", noSimplify, "Do not simplify offspring before evaluation");
     app.add_flag("--verbose", verbose, "Show OMPL's informational output");
     CLI11_PARSE(app, argc, argv);
@@ -170,6 +175,7 @@ int main(int argc, char **argv)
         {
             RemoteEvaluator::Options remote;
             remote.servers = RemoteEvaluator::parseServers(servers);
+            remote.connection = connection;
             remote.slots = serverSlots;
             remote.giveUpAfterSeconds = serversWait;
             remote.log = [](const std::string &text) { std::cerr << "gitstar-train: " << text << std::endl; };

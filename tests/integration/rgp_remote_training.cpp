@@ -1,6 +1,8 @@
 // gitstar-train --servers against real gitstar-server processes on loopback: a tiny training over two servers
 // completes and writes a heuristic GIT* loads; a server killed in the middle of a training, one that is not
-// there at all, and one that refuses calls with RESOURCE_EXHAUSTED never cost an evaluation.
+// there at all, and one that refuses calls with RESOURCE_EXHAUSTED never cost an evaluation; a fleet with TLS and
+// a bearer token is reached with the CLI's --tls-ca and --token-file, and without the token the training stops
+// with the server's answer instead of inventing a fitness.
 
 #include <gtest/gtest.h>
 
@@ -16,6 +18,7 @@
 #include "gitstar/planner/bench/PlannerFactory.h"
 #include "gitstar/planner/heuristic/HeuristicLoader.h"
 #include "service_test_support.h"
+#include "tls_test_support.h"
 
 namespace
 {
@@ -199,5 +202,39 @@ namespace
         const std::string scrape = runCommand("curl -s --max-time 5 http://" + full.metricsAddress() + "/metrics");
         EXPECT_NE(scrape.find("gitstar_evaluations_total{code=\"RESOURCE_EXHAUSTED\"}"), std::string::npos)
             << "the full server never refused a call, so the retry was not exercised";
+    }
+    TEST(RgpRemoteTraining, TrainsOnAServerThatRequiresTlsAndAToken)
+    {
+        if (!plannersAvailable())
+        {
+            GTEST_SKIP() << "PlannerFactory does not know eitstar and gitstar";
+        }
+        gitstar::tlstest::TestCertificates certificates;
+        ASSERT_TRUE(certificates.ok());
+        std::vector<std::string> flags = gitstar::tlstest::tlsFlags(certificates);
+        flags.insert(flags.end(), {"--token-file", certificates.path("token")});
+        gitstar::tlstest::Server first(flags);
+        gitstar::tlstest::Server second(flags);
+        ASSERT_TRUE(first.started() && second.started());
+        const std::string servers = first.address() + "," + second.address();
+
+        OutputDirectory out("rgp_remote_tls");
+        std::vector<std::string> command = trainCommand(out.path(), servers, "1", "0.02");
+        command.insert(command.end(),
+                       {"--tls-ca", certificates.path("ca.crt"), "--token-file", certificates.path("token")});
+        ChildProcess train(command, out.path().string() + ".log");
+        ASSERT_EQ(train.wait(110.0), 0) << readFile(out.path().string() + ".log");
+        expectCompleteTraining(out.path());
+
+        // Without the token every server refuses every job: a clear error, no fitness.
+        OutputDirectory refused("rgp_remote_no_token");
+        command = trainCommand(refused.path(), servers, "1", "0.02");
+        command.insert(command.end(), {"--tls-ca", certificates.path("ca.crt")});
+        ChildProcess untrusted(command, refused.path().string() + ".log");
+        EXPECT_EQ(untrusted.wait(110.0), 1);
+        const std::string messages = readFile(refused.path().string() + ".log");
+        EXPECT_NE(messages.find("every server refused"), std::string::npos) << messages;
+        EXPECT_NE(messages.find("UNAUTHENTICATED"), std::string::npos) << messages;
+        EXPECT_FALSE(fs::exists(refused.path() / "checkpoints" / "generation_000.json"));
     }
 }  // namespace

@@ -24,6 +24,9 @@ namespace gitstar
         /** Name to check the server's certificate against instead of the address's host, e.g. when connecting
             to 127.0.0.1 inside a pod whose certificate names the Service. */
         std::string serverNameOverride;
+        /** gRPC load-balancing policy; "round_robin" spreads calls over every address a DNS name resolves to
+            (a headless Service's pods). Empty: gRPC's default, pick_first. */
+        std::string loadBalancingPolicy;
 
         bool tls() const { return !tlsCa.empty() || !tlsCert.empty() || !tlsKey.empty(); }
     };

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "gitstar/client/ConnectionOptions.h"
 #include "gitstar/planner/rgp/Evaluator.h"
 
 namespace gitstar
@@ -51,6 +52,9 @@ namespace gitstar
                 /** gRPC targets, e.g. "10.0.0.5:50051" or "dns:///gitstar-server-headless:50051" (spread over
                     every address the name resolves to, with round_robin). */
                 std::vector<std::string> servers;
+                /** TLS, mutual TLS and token for every server (the fleet's, see docs/deploy.md). The load-balancing
+                    policy is always round_robin. */
+                ConnectionOptions connection;
                 /** Calls in flight per server; 0 asks each server (GetServerInfo.workers, 1 if it cannot say). */
                 std::size_t slots{0u};
                 double deadlineSlack{3.0};
@@ -76,7 +80,8 @@ namespace gitstar
                 bool down{false};
             };
 
-            /** Throws std::invalid_argument without servers. Asks servers for their worker counts if slots is 0. */
+            /** Throws std::invalid_argument without servers and ConnectionError for bad connection options. Asks
+                servers for their worker counts if slots is 0. */
             explicit RemoteEvaluator(Options options);
             ~RemoteEvaluator() override;
 

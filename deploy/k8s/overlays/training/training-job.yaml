@@ -64,6 +64,12 @@ spec:
               value: dns:///gitstar-server-headless.gitstar.svc.cluster.local:50051
             - name: GITSTAR_TRAIN_SERVER_SLOTS
               value: "8"
+            # The fleet requires TLS and its bearer token (base Deployment); the certificate names the headless
+            # Service, so the target's host name verifies it.
+            - name: GITSTAR_TLS_CA
+              value: /etc/gitstar-tls/ca.crt
+            - name: GITSTAR_TOKEN_FILE
+              value: /etc/gitstar-token/token
           # Enough for the GP and the RPCs; the fleet does the planning.
           resources:
             requests:
@@ -82,11 +88,29 @@ spec:
           volumeMounts:
             - name: output
               mountPath: /out
+            - name: tls
+              mountPath: /etc/gitstar-tls
+              readOnly: true
+            - name: token
+              mountPath: /etc/gitstar-token
+              readOnly: true
             - name: tmp
               mountPath: /tmp
       volumes:
         - name: output
           persistentVolumeClaim:
             claimName: gitstar-train-output
+        # The servers' Secrets (docs/deploy.md §6); the trainer needs only the CA, never the server's key.
+        - name: tls
+          secret:
+            secretName: gitstar-server-tls
+            defaultMode: 0440
+            items:
+              - key: ca.crt
+                path: ca.crt
+        - name: token
+          secret:
+            secretName: gitstar-server-token
+            defaultMode: 0440
         - name: tmp
           emptyDir: {}
