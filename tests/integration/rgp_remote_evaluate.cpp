@@ -8,6 +8,7 @@
 #include <cmath>
 #include <future>
 #include <string>
+#include <thread>
 
 #include <ompl/util/Console.h>
 
@@ -250,6 +251,54 @@ namespace
         EXPECT_EQ(refused.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED) << refused.error_message();
         const grpc::Status busyStatus = busy.get();
         EXPECT_TRUE(busyStatus.ok()) << statusCodeName(busyStatus.error_code()) << ": " << busyStatus.error_message();
+    }
+
+    TEST(RgpRemoteEvaluate, ASlowServersJobIsRetriedOnAnother)
+    {
+        if (!plannersAvailable())
+        {
+            GTEST_SKIP() << "PlannerFactory does not know eitstar and gitstar";
+        }
+        ServerProcess slow({"--workers", "1"});
+        ServerProcess quick({"--workers", "1"});
+        ASSERT_TRUE(slow.started() && quick.started());
+        // Another client keeps the slow server's only worker busy for 3 x 2 s, so our job waits in its queue.
+        v1::EvaluateRequest hog = goodRequest();
+        hog.set_budget_seconds(2.0);
+        hog.add_seeds(3);
+        auto hogging = std::async(std::launch::async,
+                                  [&]
+                                  {
+                                      v1::EvaluateResponse answer;
+                                      return slow.client().evaluate(hog, answer, 60.0);
+                                  });
+        // Wait until the hog runs: the server's in-flight gauge counts it.
+        const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+        while (runCommand("curl -s --max-time 5 http://" + slow.metricsAddress() + "/metrics")
+                       .find("\ngitstar_inflight_plans 1") == std::string::npos &&
+               std::chrono::steady_clock::now() < until)
+        {
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+
+        rgp::RemoteEvaluator::Options options;
+        options.servers = {slow.address(), quick.address()};
+        options.slots = 1u;
+        // A job of one 0.02 s run may take 1 s before it counts as slow (the hog holds the worker for 6 s).
+        options.deadlineOverheadSeconds = 1.0;
+        options.deadlineSlack = 1.0;
+        rgp::RemoteEvaluator evaluator(options);
+        // Two jobs: one goes to each server at first; the slow server's one times out and reruns on the other.
+        const rgp::EvaluationJob job{"eitstar", "", rgp::problemFromLabel("DW-R4@0.02"), {1u}};
+        const std::vector<rgp::EvaluationOutcome> outcomes = evaluator.evaluate({job, job});
+        ASSERT_EQ(outcomes.size(), 2u);
+        EXPECT_TRUE(outcomes[0].ok) << outcomes[0].error;
+        EXPECT_TRUE(outcomes[1].ok) << outcomes[1].error;
+        const auto statistics = evaluator.statistics();
+        EXPECT_GE(statistics[0].failed, 1u) << "the slow server's call did not time out";
+        EXPECT_EQ(statistics[0].completed, 0u);
+        EXPECT_EQ(statistics[1].completed, 2u);
+        EXPECT_TRUE(hogging.get().ok());
     }
 
     TEST(RgpRemoteEvaluate, RemoteEvaluatorFailsLoudlyWhenNoServerCanRunAJob)
