@@ -139,6 +139,24 @@ namespace gitstar
             }
         }
 
+        void PlanMirrorBridge::onStart(const PlanJob &job) noexcept
+        {
+            try
+            {
+                dds::StatusRecord status;
+                status.requestId = job.request.request_id();
+                status.state = dds::PlanState::Running;
+                status.planner = job.plannerId;
+                countFailures(mirror_.publishStatus(status));
+            }
+            catch (const std::exception &error)
+            {
+                spdlog::warn("dds mirror request_id={} skipped the start status: {}", job.request.request_id(),
+                             error.what());
+                countFailures(1);
+            }
+        }
+
         void PlanMirrorBridge::countFailures(std::uint32_t failures) noexcept
         {
             if (failures == 0)

@@ -378,8 +378,12 @@ namespace gitstar
             }
         }  // namespace
 
-        PlanRunner::PlanRunner(unsigned int workerIndex, Metrics &metrics, UpdateObserver observer)
-            : workerIndex_(workerIndex), metrics_(metrics), observer_(std::move(observer))
+        PlanRunner::PlanRunner(unsigned int workerIndex, Metrics &metrics, UpdateObserver observer,
+                               StartObserver startObserver)
+            : workerIndex_(workerIndex),
+              metrics_(metrics),
+              observer_(std::move(observer)),
+              startObserver_(std::move(startObserver))
         {
         }
 
@@ -421,6 +425,10 @@ namespace gitstar
         void PlanRunner::run(const PlanSessionPtr &session)
         {
             const PlanJob &job = session->job();
+            if (startObserver_)
+            {
+                startObserver_(job);
+            }
             const auto &jointNames = job.world->jointNames();
             UpdateStream stream(session, jointNames, job.plannerId, observer_);
             v1::ResultCode code = v1::NO_SOLUTION_IN_TIME;

@@ -197,6 +197,7 @@ int main(int argc, char **argv)
     metrics.setWorkers(workers);
 
     PlanRunner::UpdateObserver mirrorUpdates;
+    PlanRunner::StartObserver mirrorStarts;
 #ifdef GITSTAR_HAVE_DDS
     // Before anything else in the process creates a DDS participant (startMirror sets CYCLONEDDS_URI).
     std::unique_ptr<gitstar::dds::DdsMirror> mirror;
@@ -222,14 +223,15 @@ int main(int argc, char **argv)
     {
         mirrorUpdates = [bridge = mirrorBridge.get()](const PlanJob &job, const gitstar::v1::PlanUpdate &update)
         { bridge->onUpdate(job, update); };
+        mirrorStarts = [bridge = mirrorBridge.get()](const PlanJob &job) { bridge->onStart(job); };
         spdlog::info("dds mirror on domain {}", ddsFlags.options.domainId);
     }
 #endif
 
     WorkerPool pool(
         workers, options.queueDepth,
-        [&metrics, &mirrorUpdates](unsigned int index)
-        { return std::make_unique<PlanRunner>(index, metrics, mirrorUpdates); },
+        [&metrics, &mirrorUpdates, &mirrorStarts](unsigned int index)
+        { return std::make_unique<PlanRunner>(index, metrics, mirrorUpdates, mirrorStarts); },
         [&metrics](std::size_t queued, std::size_t running)
         {
             metrics.setQueueDepth(static_cast<double>(queued));

@@ -16,6 +16,7 @@
 
 #include "gitstar/dds/LoopbackConfig.h"
 #include "gitstar/dds/Participant.h"
+#include "gitstar/dds/PlanStatus.h"
 #include "gitstar/dds/QosProfiles.h"
 #include "gitstar/dds/Reader.h"
 #include "gitstar/dds/Topic.h"
@@ -207,7 +208,14 @@ TEST(DdsServerMirror, RosTypedReaderGetsTheFinalTrajectoryWithinTheScaledLimits)
     const nlohmann::json &points = trajectory.at("points");
     ASSERT_GE(points.size(), waypoints.size());
     EXPECT_EQ(points.front().at("positions").get<std::vector<double>>(), waypoints.front());
-    EXPECT_EQ(points.back().at("positions").get<std::vector<double>>(), waypoints.back());
+    // Timing merges a waypoint within 1e-12 of the previous one into it (simplified paths can end with such a
+    // repeat), so the last point may be that previous one.
+    const auto last = points.back().at("positions").get<std::vector<double>>();
+    ASSERT_EQ(last.size(), waypoints.back().size());
+    for (std::size_t j = 0; j < last.size(); ++j)
+    {
+        EXPECT_NEAR(last[j], waypoints.back()[j], 1e-12) << "joint " << j;
+    }
 
     const timing::JointLimitTable limits = server::builtinRobotLimits();
     std::int64_t previousNs = -1;
@@ -259,6 +267,25 @@ namespace
             }
         }
         return rest;
+    }
+
+    /** The path as timing sees it: a waypoint within 1e-12 of the previous one in every joint is merged. */
+    std::vector<std::vector<double>> withoutRepeats(const std::vector<std::vector<double>> &path)
+    {
+        std::vector<std::vector<double>> kept;
+        for (const auto &waypoint : path)
+        {
+            bool repeat = !kept.empty();
+            for (std::size_t j = 0; repeat && j < waypoint.size(); ++j)
+            {
+                repeat = std::abs(waypoint[j] - kept.back()[j]) <= 1e-12;
+            }
+            if (!repeat)
+            {
+                kept.push_back(waypoint);
+            }
+        }
+        return kept;
     }
 
     bool samePath(const std::vector<std::vector<double>> &a, const std::vector<std::vector<double>> &b)
@@ -317,7 +344,7 @@ TEST(DdsServerMirror, ImprovementsGetTrajectoriesOnlyWhenTheRequestAsks)
         {
             if (improvements || update.kind() == v1::FINAL)
             {
-                expected.push_back(waypointsOf(update));
+                expected.push_back(withoutRepeats(waypointsOf(update)));
             }
         }
     }
@@ -448,8 +475,10 @@ TEST(DdsServerMirror, UrdfRobotsAreTimedWithTheirUrdfVelocitiesAndTheFilesAccele
         }
     }
     EXPECT_GT(fastest[0] + fastest[1], 0.0);
-    EXPECT_EQ(trajectory.at("points").back().at("positions").get<std::vector<double>>(),
-              (std::vector<double>{1.5, -1.0}));
+    const auto end = trajectory.at("points").back().at("positions").get<std::vector<double>>();
+    ASSERT_EQ(end.size(), 2u);
+    EXPECT_NEAR(end[0], 1.5, 1e-12);
+    EXPECT_NEAR(end[1], -1.0, 1e-12);
     std::remove(limitsPath.c_str());
 }
 
@@ -474,6 +503,66 @@ TEST(DdsServerMirror, MalformedJointLimitsFileStopsTheServerWithAClearError)
     EXPECT_NE(log.find("panda_joint3"), std::string::npos) << log;
     std::remove(limitsPath.c_str());
     std::remove(logPath.c_str());
+}
+
+TEST(DdsServerMirror, StatusShowsAPlanRunningBeforeItsFirstSolution)
+{
+    const int domain = testDomain(9);
+    ServerProcess server(serverArguments(domain));
+    ASSERT_TRUE(server.started());
+    // A deeper history than the controllers' KEEP_LAST 1, so that the test sees every state, not only the latest.
+    setenv("CYCLONEDDS_URI", dds::loopbackConfig().c_str(), 1);
+    const dds::Participant participant(static_cast<std::uint32_t>(domain));
+    const dds::Topic topic(participant, gitstar_dds_PlanStatus_desc, "gitstar/plan_status");
+    dds::Qos qos = dds::qos::planStatusReader();
+    qos.keepLast(64);
+    const dds::Reader reader(participant, topic, qos);
+    const auto matchUntil = std::chrono::steady_clock::now() + std::chrono::seconds(90);
+    while (reader.matchedWriters() <= 0 && std::chrono::steady_clock::now() < matchUntil)
+    {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    ASSERT_GT(reader.matchedWriters(), 0);
+
+    v1::PlanRequest request = problemRequest("dividing_walls", 4, 0.5, "rrtstar");
+    request.set_request_id("dds-running-" + std::to_string(getpid()));
+    std::vector<v1::PlanUpdate> streamed;
+    ASSERT_TRUE(server.client().plan(request, streamed).ok());
+    ASSERT_EQ(streamed.back().code(), v1::SUCCESS);
+
+    struct State
+    {
+        int state;
+        std::uint32_t updates;
+        std::string planner;
+    };
+    std::vector<State> seen;
+    dds::WaitSet waitSet(participant);
+    waitSet.attachDataAvailable(reader);
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while ((seen.empty() || seen.back().state != gitstar_dds_PLAN_STATE_SUCCEEDED) &&
+           std::chrono::steady_clock::now() < until)
+    {
+        waitSet.wait(std::chrono::milliseconds(100));
+        const dds::LoanedSamples samples = reader.take();
+        for (std::size_t i = 0; i < samples.size(); ++i)
+        {
+            if (samples.info(i).valid_data)
+            {
+                const auto &status = samples.sample<gitstar_dds_PlanStatus>(i);
+                ASSERT_EQ(std::string(status.request_id), request.request_id());
+                seen.push_back({static_cast<int>(status.state), status.updates, status.planner});
+            }
+        }
+    }
+    ASSERT_GE(seen.size(), 2u);
+    EXPECT_EQ(seen.front().state, gitstar_dds_PLAN_STATE_RUNNING);
+    EXPECT_EQ(seen.front().updates, 0u) << "the first status comes when the worker starts, before any solution";
+    EXPECT_EQ(seen.front().planner, "rrtstar");
+    EXPECT_EQ(seen.back().state, gitstar_dds_PLAN_STATE_SUCCEEDED);
+    EXPECT_EQ(seen.back().updates, streamed.back().sequence());
+    EXPECT_EQ(seen.size(), static_cast<std::size_t>(streamed.back().sequence()) + 1)
+        << "one per update, plus the start";
 }
 
 TEST(DdsServerMirror, LateJoiningStatusReaderGetsTheLatestStatus)

@@ -194,6 +194,22 @@ TEST(PlanMirrorBridge, UrdfRobotsUseTheirUrdfVelocitiesAndTheOverridesAccelerati
     EXPECT_FALSE(bridge.timingFor(kArmJoints, request).has_value());
 }
 
+TEST(PlanMirrorBridge, StartPublishesRunningWithoutUpdates)
+{
+    RecordingMirror mirror;
+    Metrics metrics = makeMetrics();
+    PlanMirrorBridge bridge(mirror, metrics, {});
+    PlanJob job = makeJob(0, 0, false);
+    job.plannerId = "eitstar";
+    bridge.onStart(job);
+    EXPECT_TRUE(mirror.updates.empty());
+    ASSERT_EQ(mirror.statuses.size(), 1u);
+    EXPECT_EQ(mirror.statuses[0].requestId, "r-1");
+    EXPECT_EQ(mirror.statuses[0].state, dds::PlanState::Running);
+    EXPECT_EQ(mirror.statuses[0].updates, 0u);
+    EXPECT_EQ(mirror.statuses[0].planner, "eitstar");
+}
+
 TEST(PlanMirrorBridge, FinalStatesFollowTheResultCode)
 {
     RecordingMirror mirror;

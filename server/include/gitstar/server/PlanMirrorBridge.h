@@ -34,6 +34,10 @@ namespace gitstar
             /** The PlanRunner observer: called on the planner thread after the update went to the stream. */
             void onUpdate(const PlanJob &job, const v1::PlanUpdate &update) noexcept;
 
+            /** The PlanRunner start observer: publishes RUNNING with no updates yet, so that a controller sees a
+                plan before its first solution. */
+            void onStart(const PlanJob &job) noexcept;
+
             /** Limits and scaling for a plan of this request over these joints, or nothing when a joint has no
                 known limits. Scaling factors of 0 (unset) mean 1.0. */
             std::optional<dds::TrajectoryTiming> timingFor(const std::vector<std::string> &jointNames,

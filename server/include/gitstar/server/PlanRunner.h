@@ -26,8 +26,11 @@ namespace gitstar
             /** Sees every update a plan sends, on the planner thread, after it went to the stream; for mirrors
                 such as DDS. Must not block for long. */
             using UpdateObserver = std::function<void(const PlanJob &job, const v1::PlanUpdate &update)>;
+            /** Sees each plan when a worker starts it, before any update; for mirrors that report plan state. */
+            using StartObserver = std::function<void(const PlanJob &job)>;
 
-            PlanRunner(unsigned int workerIndex, Metrics &metrics, UpdateObserver observer = {});
+            PlanRunner(unsigned int workerIndex, Metrics &metrics, UpdateObserver observer = {},
+                       StartObserver startObserver = {});
 
             void run(const PlanSessionPtr &session) override;
 
@@ -47,6 +50,7 @@ namespace gitstar
             unsigned int workerIndex_;
             Metrics &metrics_;
             UpdateObserver observer_;
+            StartObserver startObserver_;
             std::unique_ptr<Context> context_;
         };
     }  // namespace server
