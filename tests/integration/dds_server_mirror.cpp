@@ -126,6 +126,54 @@ namespace
         request.set_simplify(true);
         return request;
     }
+
+    /** Plans copies of request until arrived(request id) says that the mirror's sample of one reached the
+        subscriber. A reader that has matched the server's writer may still be unknown to that writer for a
+        moment (discovery runs both ways), and samples written meanwhile never reach it; after one has arrived,
+        every later one does. */
+    template <typename Arrived>
+    void warmUpUntilDelivered(ServerProcess &server, v1::PlanRequest request, Arrived arrived)
+    {
+        for (int attempt = 0; attempt < 10; ++attempt)
+        {
+            request.set_request_id("warm-up-" + std::to_string(attempt));
+            std::vector<v1::PlanUpdate> ignored;
+            ASSERT_TRUE(server.client().plan(request, ignored).ok());
+            if (arrived(request.request_id()))
+            {
+                return;
+            }
+        }
+        FAIL() << "no warm-up sample reached the subscriber";
+    }
+
+    /** Warm-up for a JSON echo: its trajectories carry no request id, so any sample will do. */
+    void warmUpEcho(ServerProcess &server, EchoProcess &echo, const v1::PlanRequest &request)
+    {
+        warmUpUntilDelivered(server, request, [&](const std::string &) { return !echo.next(10.0).is_null(); });
+    }
+
+    /** Takes samples of type T from reader for up to seconds, until visit returns true; whether it did. */
+    template <typename T, typename Visit>
+    bool takeUntil(const dds::Participant &participant, const dds::Reader &reader, double seconds, Visit visit)
+    {
+        dds::WaitSet waitSet(participant);
+        waitSet.attachDataAvailable(reader);
+        const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+        while (std::chrono::steady_clock::now() < until)
+        {
+            waitSet.wait(std::chrono::milliseconds(100));
+            const dds::LoanedSamples samples = reader.take();
+            for (std::size_t i = 0; i < samples.size(); ++i)
+            {
+                if (samples.info(i).valid_data && visit(samples.sample<T>(i)))
+                {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
 }  // namespace
 
 TEST(DdsServerMirror, CliSubscriberGetsEveryImprovementAndTheFinalAsTheGrpcStream)
@@ -135,6 +183,19 @@ TEST(DdsServerMirror, CliSubscriberGetsEveryImprovementAndTheFinalAsTheGrpcStrea
     ASSERT_TRUE(server.started());
     EchoProcess echo(domain, "gitstar/plan_updates", 0, "updates");
     ASSERT_TRUE(echo.waitUntilMatched(90.0)) << "no match; echo log " << echo.logPath();
+    ASSERT_NO_FATAL_FAILURE(warmUpUntilDelivered(
+        server, problemRequest("dividing_walls", 4, 0.2, "rrtconnect"),
+        [&](const std::string &id)
+        {
+            for (nlohmann::json sample = echo.next(10.0); !sample.is_null(); sample = echo.next(10.0))
+            {
+                if (sample.at("request_id") == id && sample.at("kind") == "FINAL")
+                {
+                    return true;
+                }
+            }
+            return false;
+        }));
 
     // GIT* on DW-R4 improves several times within its budget; every improvement is streamed.
     v1::PlanRequest request = problemRequest("dividing_walls", 4, 1.5, "gitstar");
@@ -184,8 +245,9 @@ TEST(DdsServerMirror, RosTypedReaderGetsTheFinalTrajectoryWithinTheScaledLimits)
     ASSERT_TRUE(server.started());
     // The echo reads with the ROS 2 type name trajectory_msgs::msg::dds_::JointTrajectory_ and QoS (RELIABLE,
     // VOLATILE, KEEP_LAST 1), as a joint_trajectory_controller does.
-    EchoProcess echo(domain, "rt/gitstar/joint_trajectory", 1, "trajectory");
+    EchoProcess echo(domain, "rt/gitstar/joint_trajectory", 0, "trajectory");
     ASSERT_TRUE(echo.waitUntilMatched(90.0)) << "no match; echo log " << echo.logPath();
+    ASSERT_NO_FATAL_FAILURE(warmUpEcho(server, echo, armRequest("")));
 
     const double velocityScaling = 0.3;
     v1::PlanRequest request = armRequest("dds-trajectory-" + std::to_string(getpid()));
@@ -327,6 +389,12 @@ TEST(DdsServerMirror, ImprovementsGetTrajectoriesOnlyWhenTheRequestAsks)
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     ASSERT_GT(reader.matchedWriters(), 0);
+    ASSERT_NO_FATAL_FAILURE(warmUpUntilDelivered(server, armRequest(""),
+                                                 [&](const std::string &)
+                                                 {
+                                                     return takeUntil<trajectory_msgs_msg_dds__JointTrajectory_>(
+                                                         participant, reader, 10.0, [](const auto &) { return true; });
+                                                 }));
 
     // Plan A does not ask for improvements, plan B does: expected, in order, A's FINAL, B's IMPROVED, B's FINAL.
     std::vector<std::vector<std::vector<double>>> expected;
@@ -392,8 +460,9 @@ TEST(DdsServerMirror, JointLimitsFileTightensTheTrajectory)
     arguments.insert(arguments.end(), {"--dds-joint-limits", limitsPath});
     ServerProcess server(arguments);
     ASSERT_TRUE(server.started());
-    EchoProcess echo(domain, "rt/gitstar/joint_trajectory", 1, "tight");
+    EchoProcess echo(domain, "rt/gitstar/joint_trajectory", 0, "tight");
     ASSERT_TRUE(echo.waitUntilMatched(90.0)) << "no match; echo log " << echo.logPath();
+    ASSERT_NO_FATAL_FAILURE(warmUpEcho(server, echo, armRequest("")));
 
     std::vector<v1::PlanUpdate> streamed;
     ASSERT_TRUE(server.client().plan(armRequest("dds-tight-" + std::to_string(getpid())), streamed).ok());
@@ -439,7 +508,7 @@ TEST(DdsServerMirror, UrdfRobotsAreTimedWithTheirUrdfVelocitiesAndTheFilesAccele
     arguments.insert(arguments.end(), {"--dds-joint-limits", limitsPath});
     ServerProcess server(arguments);
     ASSERT_TRUE(server.started());
-    EchoProcess echo(domain, "rt/gitstar/joint_trajectory", 1, "urdf");
+    EchoProcess echo(domain, "rt/gitstar/joint_trajectory", 0, "urdf");
     ASSERT_TRUE(echo.waitUntilMatched(90.0)) << "no match; echo log " << echo.logPath();
 
     v1::PlanRequest request;
@@ -453,6 +522,7 @@ TEST(DdsServerMirror, UrdfRobotsAreTimedWithTheirUrdfVelocitiesAndTheFilesAccele
     goal->add_positions(-1.0);
     request.set_allowed_planning_time(5.0);
     request.set_planner_id("rrtconnect");
+    ASSERT_NO_FATAL_FAILURE(warmUpEcho(server, echo, request));
     std::vector<v1::PlanUpdate> streamed;
     const grpc::Status status = server.client().plan(request, streamed);
     ASSERT_TRUE(status.ok()) << status.error_message();
@@ -523,6 +593,16 @@ TEST(DdsServerMirror, StatusShowsAPlanRunningBeforeItsFirstSolution)
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     ASSERT_GT(reader.matchedWriters(), 0);
+    ASSERT_NO_FATAL_FAILURE(warmUpUntilDelivered(server, problemRequest("dividing_walls", 4, 0.2, "rrtconnect"),
+                                                 [&](const std::string &id)
+                                                 {
+                                                     return takeUntil<gitstar_dds_PlanStatus>(
+                                                         participant, reader, 10.0,
+                                                         [&](const gitstar_dds_PlanStatus &status) {
+                                                             return id == status.request_id &&
+                                                                    status.state == gitstar_dds_PLAN_STATE_SUCCEEDED;
+                                                         });
+                                                 }));
 
     v1::PlanRequest request = problemRequest("dividing_walls", 4, 0.5, "rrtstar");
     request.set_request_id("dds-running-" + std::to_string(getpid()));
@@ -550,7 +630,10 @@ TEST(DdsServerMirror, StatusShowsAPlanRunningBeforeItsFirstSolution)
             if (samples.info(i).valid_data)
             {
                 const auto &status = samples.sample<gitstar_dds_PlanStatus>(i);
-                ASSERT_EQ(std::string(status.request_id), request.request_id());
+                if (std::string(status.request_id) != request.request_id())
+                {
+                    continue;  // a warm-up's
+                }
                 seen.push_back({static_cast<int>(status.state), status.updates, status.planner});
             }
         }
