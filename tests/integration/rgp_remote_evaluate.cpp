@@ -144,11 +144,11 @@ namespace
         ServerProcess server({"--workers", "1"});
         ASSERT_TRUE(server.started());
 
-        // EIT*'s first solution is a function of the seed (its course repeats; only how far it gets in the budget
-        // depends on time), so with one run at a time on each side the initial costs and the success rate must
-        // agree between the server and the trainer's local evaluator. Only to within the 6 digits of the
-        // planner's "best cost" property: the runner sees a solution first through that text or through the
-        // exact solution callback, whichever comes first.
+        // EIT*'s first solution is a function of the seed (it samples from its own generator, seeded with the
+        // run's seed; only how far it gets in the budget depends on time), so the initial costs and the success
+        // rate must agree between the server and the trainer's local evaluator, here with two threads. Only to within
+        // the 6 digits of the planner's "best cost" property: the runner sees a solution first through that text or
+        // through the exact solution callback, whichever comes first.
         const rgp::EvaluationJob job{"eitstar", "", rgp::problemFromLabel("DW-R4@0.5"), {1u, 2u, 3u}};
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         rgp::RemoteEvaluator::Options remoteOptions;
@@ -156,7 +156,9 @@ namespace
         rgp::RemoteEvaluator remote(remoteOptions);
         EXPECT_EQ(remote.statistics().front().slots, 1u);
         const std::vector<rgp::EvaluationOutcome> remoteOutcomes = remote.evaluate({job});
-        rgp::LocalEvaluator local(rgp::LocalEvaluator::Options{});
+        rgp::LocalEvaluator::Options localOptions;
+        localOptions.workers = 2u;
+        rgp::LocalEvaluator local(localOptions);
         const std::vector<rgp::EvaluationOutcome> localOutcomes = local.evaluate({job});
         ASSERT_EQ(remoteOutcomes.size(), 1u);
         ASSERT_TRUE(remoteOutcomes[0].ok) << remoteOutcomes[0].error;

@@ -70,6 +70,20 @@ namespace gitstar
             bench::RunRequest request = job.request;
             request.seed = job.seeds.at(run);
             request.cancelled = cancelled;
+            // EIT* and GIT* sample from their own generator when they have a seed, so that a run's samples depend
+            // on its seed alone, even beside runs on other threads (OMPL 1.5.2 seeds every other generator from one
+            // process-wide one, see bench::Runner). Same seeds, same samples: on a server and locally alike.
+            const std::string planner = request.planner;
+            const std::string plannerSeed = std::to_string(request.seed == 0u ? 1u : request.seed);
+            request.allocator = [planner, plannerSeed](const ompl::base::SpaceInformationPtr &si)
+            {
+                ompl::base::PlannerPtr made = PlannerFactory::create(planner, si);
+                if (made->params().hasParam("seed"))
+                {
+                    made->params().setParam("seed", plannerSeed);
+                }
+                return made;
+            };
             return runner.run(request);
         }
 

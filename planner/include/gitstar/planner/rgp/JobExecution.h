@@ -41,8 +41,9 @@ namespace gitstar
             saying what is wrong. */
         PreparedJob prepareJob(const EvaluationJob &job, ProblemCache &problems);
 
-        /** Run number `run` (an index into seeds) of a prepared job. cancelled, if given, ends the run early. Throws
-            what bench::Runner::run throws. */
+        /** Run number `run` (an index into seeds) of a prepared job. The seed also goes to the planner's own
+            `seed` parameter when it has one (EIT*, GIT*), which makes its sampling independent of other threads.
+            cancelled, if given, ends the run early. Throws what bench::Runner::run throws. */
         bench::RunResult runJobSeed(const bench::Runner &runner, const PreparedJob &job, std::size_t run,
                                     const std::function<bool()> &cancelled = {});
 

@@ -25,7 +25,9 @@ namespace gitstar
 
             Caveat, inherited from OMPL 1.5.2 (see bench::Runner): runs executing concurrently in one process
             draw their OMPL seeds from one shared generator in a racy order, and they compete for cores, which
-            changes wall-clock metrics. With one worker each run's course is a function of its seed. */
+            changes wall-clock metrics. EIT* and GIT* are given each run's seed as their own `seed` parameter
+            (runJobSeed), so their samples do not depend on that order; with one worker everything else in a run
+            is a function of its seed too. */
         class LocalEvaluator : public Evaluator
         {
         public:
