@@ -14,9 +14,10 @@ There is no cluster or schema validator offline, so this checks the rules our ow
     an Indexed training Job, and prometheus-adapter rules for exported series;
   - compose.yaml and the Prometheus config point at the same ports.
 
-  deploy_k8s_structure.py [--server-binary PATH] [--self-test]
+  deploy_k8s_structure.py [--server-binary PATH] [--train-binary PATH] [--self-test]
 
---server-binary reads the accepted flags from `gitstar-server --help` instead of from the server's source.
+--server-binary reads the accepted flags from `gitstar-server --help` instead of from the server's source;
+--train-binary does the same for the training Job's `gitstar-train` flags.
 --self-test breaks rendered manifests on purpose and requires each break to be reported.
 Exit code 0: all good; 1: a check failed; 77: kubectl is missing (ctest reports the test as skipped).
 """
@@ -71,6 +72,18 @@ def accepted_flags(server_binary):
         with open(path, encoding="utf-8") as source:
             text = source.read()
         flags |= set(re.findall(r'(?:add_(?:option|flag)\w*|set_config)\(\s*"(?:-\w,\s*)?(--[a-z][a-z0-9-]*)', text))
+    return flags
+
+
+def trainer_flags(train_binary):
+    """Long options of gitstar-train, from its --help or else from the CLI11 calls in its sources."""
+    if train_binary:
+        text = subprocess.run([train_binary, "--help"], capture_output=True, text=True, check=True).stdout
+        return set(re.findall(r"(--[a-z][a-z0-9-]*)", text))
+    flags = set()
+    for path in ("planner/apps/gitstar_train.cpp", "client/apps/ConnectionFlags.cpp"):
+        with open(os.path.join(REPO, path), encoding="utf-8") as source:
+            flags |= set(re.findall(r'add_(?:option|flag)\w*\(\s*"(--[a-z][a-z0-9-]*)', source.read()))
     return flags
 
 
@@ -381,7 +394,7 @@ def check_fleet(failures, overlay, docs, flags, metrics, defaults):
                        "HPA minReplicas > maxReplicas")
 
 
-def check_training(failures, docs):
+def check_training(failures, docs, train_flags):
     where = "overlay training"
     jobs = by_kind(docs, "Job")
     if not failures.check(len(jobs) == 1, where, "expected one Job"):
@@ -398,6 +411,8 @@ def check_training(failures, docs):
         failures.check("gitstar-train" in script, where, "the Job must run gitstar-train")
         failures.check("JOB_COMPLETION_INDEX" in script, where, "each index must use its own seed and output")
         failures.check(downward_cpu_env(container), where, "trainer workers must come from the CPU limit")
+        for flag in sorted(set(re.findall(r"(?<![\w-])(--[a-z][a-z0-9-]*)", script))):
+            failures.check(flag in train_flags, where, f"gitstar-train has no flag {flag}")
     claims = {c["metadata"]["name"] for c in by_kind(docs, "PersistentVolumeClaim")}
     for volume in pod_spec.get("volumes") or []:
         claim = (volume.get("persistentVolumeClaim") or {}).get("claimName")
@@ -449,17 +464,17 @@ def check_compose(failures, compose, prometheus, flags):
                    f"stop_grace_period {stop} must exceed --grace-period {grace:g}")
 
 
-def run_checks(rendered, compose, prometheus, flags, metrics, defaults):
+def run_checks(rendered, compose, prometheus, flags, metrics, defaults, train_flags):
     failures = Failures()
     for overlay in FLEET_OVERLAYS:
         check_fleet(failures, overlay, rendered[overlay], flags, metrics, defaults)
-    check_training(failures, rendered["training"])
+    check_training(failures, rendered["training"], train_flags)
     check_adapter(failures, rendered["prometheus-adapter"], metrics)
     check_compose(failures, compose, prometheus, flags)
     return failures.messages
 
 
-def self_test(rendered, compose, prometheus, flags, metrics, defaults):
+def self_test(rendered, compose, prometheus, flags, metrics, defaults, train_flags):
     """Each mutation must make run_checks fail: the checks can fail, and fail for the right reason."""
 
     def server_of(docs):
@@ -492,6 +507,8 @@ def self_test(rendered, compose, prometheus, flags, metrics, defaults):
         "no headless": lambda r, c: [s["spec"].pop("clusterIP", None) for s in by_kind(r["dev"], "Service")],
         "no pdb": lambda r, c: r["production"].remove(by_kind(r["production"], "PodDisruptionBudget")[0]),
         "job not indexed": lambda r, c: by_kind(r["training"], "Job")[0]["spec"].pop("completionMode"),
+        "unknown trainer flag": lambda r, c: by_kind(r["training"], "Job")[0]["spec"]["template"]["spec"][
+            "containers"][0]["args"].append("--server-slot 8"),
         "compose bridge network": lambda r, c: c["services"]["gitstar-server"].pop("network_mode"),
         "nested config mount": lambda r, c: server_of(r["dev"])["volumeMounts"][1].update(
             mountPath="/etc/gitstar/scenes"),
@@ -500,7 +517,7 @@ def self_test(rendered, compose, prometheus, flags, metrics, defaults):
     for name, mutate in mutations.items():
         broken, broken_compose = copy.deepcopy(rendered), copy.deepcopy(compose)
         mutate(broken, broken_compose)
-        if not run_checks(broken, broken_compose, prometheus, flags, metrics, defaults):
+        if not run_checks(broken, broken_compose, prometheus, flags, metrics, defaults, train_flags):
             problems.append(f"self-test: the '{name}' mutation was not detected")
     return problems
 
@@ -508,6 +525,7 @@ def self_test(rendered, compose, prometheus, flags, metrics, defaults):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--server-binary", help="gitstar-server to read the accepted flags from")
+    parser.add_argument("--train-binary", help="gitstar-train to read the training Job's accepted flags from")
     parser.add_argument("--self-test", action="store_true", help="also check that broken manifests are caught")
     options = parser.parse_args()
 
@@ -516,6 +534,8 @@ def main():
         return 77
     binary = options.server_binary if options.server_binary and os.path.exists(options.server_binary) else None
     flags = accepted_flags(binary)
+    trainer = options.train_binary if options.train_binary and os.path.exists(options.train_binary) else None
+    train_flags = trainer_flags(trainer)
     metrics = exported_metrics()
     defaults = server_defaults()
     print(f"flags from {'`' + binary + ' --help`' if binary else 'server source'}: {len(flags)}; "
@@ -535,7 +555,7 @@ def main():
     with open(os.path.join(DEPLOY, "prometheus", "prometheus.yml"), encoding="utf-8") as f:
         prometheus = yaml.safe_load(f)
 
-    problems = run_checks(rendered, compose, prometheus, flags, metrics, defaults)
+    problems = run_checks(rendered, compose, prometheus, flags, metrics, defaults, train_flags)
     for overlay in OVERLAYS:
         problems += [f"overlay {overlay}: {error}" for error in typed_decode_errors(rendered[overlay])]
     broken = copy.deepcopy(rendered["dev"])
@@ -543,7 +563,7 @@ def main():
     if options.self_test and not typed_decode_errors(broken):
         problems.append("self-test: a string terminationGracePeriodSeconds decoded without error")
     if options.self_test and not problems:
-        problems = self_test(rendered, compose, prometheus, flags, metrics, defaults)
+        problems = self_test(rendered, compose, prometheus, flags, metrics, defaults, train_flags)
     for problem in problems:
         print("FAIL: " + problem)
     if problems:
