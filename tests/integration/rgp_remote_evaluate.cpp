@@ -53,6 +53,17 @@ namespace
         return std::stod(scrape.substr(at + series.size() + 2u));
     }
 
+    TEST(RgpRemoteEvaluate, ServerListsAreParsedStrictly)
+    {
+        using Evaluator = rgp::RemoteEvaluator;
+        EXPECT_EQ(Evaluator::parseServers("a:1, b:2 ,dns:///c:3"),
+                  (std::vector<std::string>{"a:1", "b:2", "dns:///c:3"}));
+        EXPECT_THROW(Evaluator::parseServers(""), std::invalid_argument);
+        EXPECT_THROW(Evaluator::parseServers("a:1,,b:2"), std::invalid_argument);
+        EXPECT_THROW(Evaluator::parseServers("a:1, "), std::invalid_argument);
+        EXPECT_THROW(Evaluator(Evaluator::Options{}), std::invalid_argument);
+    }
+
     TEST(RgpRemoteEvaluate, BadRequestsGetTheirCodeAndNameTheField)
     {
         if (!plannersAvailable())
