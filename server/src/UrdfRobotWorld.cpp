@@ -186,23 +186,9 @@ namespace gitstar
 
                 ompl::geometric::SimpleSetupPtr makeSetup() const override
                 {
+                    // The motion validator's step count is also what our planners check edges at
+                    // (informed::MotionResolution).
                     auto si = robot_->makeSpaceInformation(kMotionResolution);
-                    // Our planners cut edges by the space's joint-space segment length, not by the motion
-                    // validator; make that segment move no robot point more than the resolution either:
-                    // sum_i |dq_i| reach_i <= |dq| |reach|.
-                    double reachNorm = 0.0;
-                    for (const double reach : robot_->chain()->reach())
-                    {
-                        reachNorm += reach * reach;
-                    }
-                    reachNorm = std::sqrt(reachNorm);
-                    if (reachNorm > 0.0)
-                    {
-                        const double extent = si->getStateSpace()->getMaximumExtent();
-                        si->setStateValidityCheckingResolution(
-                            std::min(0.01, kMotionResolution / (reachNorm * extent)));
-                        si->setup();
-                    }
                     return std::make_shared<ompl::geometric::SimpleSetup>(si);
                 }
 

@@ -382,8 +382,12 @@ namespace gitstar
             const std::uint32_t interior = segments > 1u ? segments - 1u : 0u;
             if (done < std::min(checks, interior))
             {
+                // The edge's check count is shared by both directions, so positions are always counted from the
+                // state with the smaller id: the forward search then skips exactly what the reverse search checked.
+                const StateId from = std::min(source, target);
+                const StateId to = std::max(source, target);
                 const EdgeCheckResult result =
-                    checker_->check(graph_->state(source).raw, graph_->state(target).raw, segments, done, checks, ptc_);
+                    checker_->check(graph_->state(from).raw, graph_->state(to).raw, segments, done, checks, ptc_);
                 statistics_.edgeStateChecks.set(checker_->numStateChecks() - checkerBaseline_);
                 graph_->setChecksDone(source, target, done);
                 if (result == EdgeCheckResult::Invalid)

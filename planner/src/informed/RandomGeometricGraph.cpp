@@ -47,6 +47,13 @@ namespace gitstar
                                      { return distance(states_[a].raw, states_[b].raw); });
         }
 
+        unsigned int RandomGeometricGraph::segmentCount(const ompl::base::State *a, const ompl::base::State *b) const
+        {
+            const unsigned int count = motionResolution_ != nullptr ? motionResolution_->segmentCount(a, b)
+                                                                    : si_->getStateSpace()->validSegmentCount(a, b);
+            return std::max(1u, count);
+        }
+
         double RandomGeometricGraph::distance(const ompl::base::State *a, const ompl::base::State *b) const
         {
             if (realVectorDimension_ == 0u)
@@ -115,6 +122,7 @@ namespace gitstar
             clear();
             pdef_ = pdef;
             objective_ = pdef->getOptimizationObjective();
+            motionResolution_ = dynamic_cast<const MotionResolution *>(si_->getMotionValidator().get());
             rng_.reset();
             if (seed_ != 0u)
             {
@@ -195,8 +203,7 @@ namespace gitstar
             {
                 const ompl::base::State *startRaw = states_[start].raw;
                 costToCome = std::min(costToCome, objective_->motionCostHeuristic(startRaw, raw).value());
-                effortToCome =
-                    std::min(effortToCome, static_cast<Effort>(si_->getStateSpace()->validSegmentCount(startRaw, raw)));
+                effortToCome = std::min(effortToCome, static_cast<Effort>(segmentCount(startRaw, raw)));
             }
             costToGo = objective_->costToGo(raw, pdef_->getGoal().get()).value();
         }
@@ -556,8 +563,7 @@ namespace gitstar
         {
             const ompl::base::State *a = states_[from].raw;
             const ompl::base::State *b = states_[to].raw;
-            return Neighbour{to, distance, objective_->motionCostHeuristic(a, b).value(),
-                             std::max(1u, si_->getStateSpace()->validSegmentCount(a, b))};
+            return Neighbour{to, distance, objective_->motionCostHeuristic(a, b).value(), segmentCount(a, b)};
         }
 
         Neighbour RandomGeometricGraph::makeNeighbour(StateId from, StateId to) const

@@ -11,6 +11,7 @@
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "gitstar/planner/informed/MotionResolution.h"
 #include "gitstar/planner/informed/SearchFeatures.h"
 #include "gitstar/planner/informed/State.h"
 #include "gitstar/planner/informed/Types.h"
@@ -142,10 +143,16 @@ namespace gitstar
             /** The space's distance. Nearest-neighbour queries are most of the calls, so in OMPL's own
                 RealVectorStateSpace it is computed here, with the space's arithmetic, without two virtual calls. */
             double distance(const ompl::base::State *a, const ompl::base::State *b) const;
+            /** Full-resolution segment count of the motion a -> b: the motion validator's when it states one
+                (MotionResolution), else the state space's, as OMPL's DiscreteMotionValidator counts. */
+            unsigned int segmentCount(const ompl::base::State *a, const ompl::base::State *b) const;
 
             ompl::base::SpaceInformationPtr si_;
             /** The dimension when the space is exactly OMPL's RealVectorStateSpace, else 0. */
             unsigned int realVectorDimension_{0u};
+            /** The motion validator's resolution rule, if it has one; looked up per problem, since the
+                validator may be replaced after the planner is made. */
+            const MotionResolution *motionResolution_{nullptr};
             SearchFeatures *features_;
             ompl::base::ProblemDefinitionPtr pdef_;
             ompl::base::OptimizationObjectivePtr objective_;

@@ -21,7 +21,8 @@ namespace gitstar
             double distance{0.0};
             /** ĉ: admissible edge cost. */
             double costHeuristic{0.0};
-            /** Number of segments at full resolution (StateSpace::validSegmentCount). */
+            /** Number of segments at full resolution (the motion validator's MotionResolution, else
+             * StateSpace::validSegmentCount). */
             std::uint32_t segments{1u};
         };
 

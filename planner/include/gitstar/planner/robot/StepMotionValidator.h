@@ -5,6 +5,8 @@
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
 
+#include "gitstar/planner/informed/MotionResolution.h"
+
 namespace gitstar
 {
     namespace robot
@@ -13,8 +15,9 @@ namespace gitstar
             which an upper bound on how far any point of the robot moves per step (given by the robot) is at most
             the resolution, and every step's end state is checked. Coarse steps are checked before fine ones
             so that blocked motions fail early. As with any discrete checker, an obstacle thinner than the
-            resolution can be stepped over; padding by resolution/2 rules that out. */
-        class StepMotionValidator : public ompl::base::MotionValidator
+            resolution can be stepped over; padding by resolution/2 rules that out. Our informed planners check
+            edges themselves, at this validator's step count (informed::MotionResolution). */
+        class StepMotionValidator : public ompl::base::MotionValidator, public informed::MotionResolution
         {
         public:
             /** Returns an upper bound on the distance (metres) any robot point moves from a to b. */
@@ -31,6 +34,11 @@ namespace gitstar
 
             /** Number of steps the motion from s1 to s2 is cut into. */
             unsigned int stepCount(const ompl::base::State *s1, const ompl::base::State *s2) const;
+
+            unsigned int segmentCount(const ompl::base::State *a, const ompl::base::State *b) const override
+            {
+                return stepCount(a, b);
+            }
 
         private:
             DisplacementBound bound_;
