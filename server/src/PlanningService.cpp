@@ -8,6 +8,7 @@
 #include "gitstar/planner/Version.h"
 #include "gitstar/planner/bench/PlannerFactory.h"
 #include "gitstar/planner/robot/BuiltinArm.h"
+#include "gitstar/planner/robot/KinematicChain.h"
 #include "gitstar/planner/scene/BuiltinScenes.h"
 #include "gitstar/planner/scene/SceneHash.h"
 #include "gitstar/server/LatestWinsSlot.h"
@@ -336,7 +337,8 @@ namespace gitstar
             {
                 response->add_problems(name);
             }
-            // Point robots plan in stored scenes; the built-in arm plans in the built-in scenes (as problems).
+            // Point robots plan in stored scenes; the built-in arm in the built-in scenes (as problems) and in stored
+            // or inline scenes, like a URDF robot.
             response->add_robots("point");
             response->add_robots(robot::builtinArmName);
             for (const auto &name : scene::builtinSceneNames())
@@ -446,9 +448,38 @@ namespace gitstar
                             job.world = makePointRobotWorld(scene, request.robot().point());
                             break;
                         case v1::RobotSpec::kBuiltin:
-                            return grpc::Status(
-                                grpc::StatusCode::NOT_FOUND,
-                                "robot.builtin: unknown robot '" + request.robot().builtin() + "' (see GetServerInfo)");
+                        {
+                            if (request.robot().builtin() != robot::builtinArmName)
+                            {
+                                return grpc::Status(grpc::StatusCode::NOT_FOUND, "robot.builtin: unknown robot '" +
+                                                                                     request.robot().builtin() +
+                                                                                     "' (see GetServerInfo)");
+                            }
+                            // The built-in arm in the client's scene: the URDF world with the arm's own URDF and
+                            // its allowed collision pairs, cached like any URDF robot.
+                            const std::string worldId = scene->id() + "/" + robot::builtinArmName;
+                            if (auto world = urdfWorlds_.get(worldId))
+                            {
+                                job.world = std::move(world);
+                                break;
+                            }
+                            try
+                            {
+                                robot::ChainOptions options;
+                                options.allowedCollisions = robot::builtinArmAllowedCollisions();
+                                auto world = makeUrdfRobotWorld(
+                                    scene, robot::KinematicChain::fromUrdf(robot::builtinArmUrdf(), options),
+                                    robot::builtinArmName);
+                                job.world = urdfWorlds_.put(worldId, world, scene->sizeBytes() + 65536u).first;
+                            }
+                            catch (const std::invalid_argument &error)
+                            {
+                                return grpc::Status(
+                                    grpc::StatusCode::INVALID_ARGUMENT,
+                                    std::string("scene: cannot be used with the built-in arm: ") + error.what());
+                            }
+                            break;
+                        }
                         case v1::RobotSpec::kUrdf:
                         {
                             const std::string &urdf = request.robot().urdf();
