@@ -83,7 +83,9 @@ namespace gitstar
 
         void SolutionMonitor::pollOnce()
         {
-            const double now = clock_.elapsed();
+            // Each observation is stamped after it is read, never before: a poll thread preempted between taking
+            // the time and reading would otherwise date a later solution too early (on a loaded machine we saw a
+            // 0.14 ms "first solution" that really came milliseconds later). Late by the read at worst.
             std::function<std::string()> property;
             {
                 std::lock_guard<std::mutex> lock(mutex_);
@@ -93,11 +95,12 @@ namespace gitstar
             {
                 // Planners report "inf" or garbage before their first solution; only finite numbers count.
                 const std::string text = property();
+                const double readAt = clock_.elapsed();
                 char *end = nullptr;
                 const double cost = std::strtod(text.c_str(), &end);
                 if (end != text.c_str())
                 {
-                    report(now, cost);
+                    report(readAt, cost);
                 }
             }
             // Reading the solutions copies them; do so only when a new one was added.
@@ -105,14 +108,16 @@ namespace gitstar
             if (count != lastSolutionCount_ && pdef_->hasExactSolution())
             {
                 lastSolutionCount_ = count;
-                for (const ompl::base::PlannerSolution &solution : pdef_->getSolutions())
+                const std::vector<ompl::base::PlannerSolution> solutions = pdef_->getSolutions();
+                const double readAt = clock_.elapsed();
+                for (const ompl::base::PlannerSolution &solution : solutions)
                 {
                     if (!solution.approximate_ && solution.path_)
                     {
                         const double cost = solution.opt_
                                                 ? solution.cost_.value()
                                                 : solution.path_->cost(pdef_->getOptimizationObjective()).value();
-                        report(now, cost);
+                        report(readAt, cost);
                     }
                 }
             }
