@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -21,6 +21,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "LoadReport.h"
 #include "gitstar/client/Client.h"
 #include "gitstar/dds/LoopbackConfig.h"
 #include "gitstar/dds/Participant.h"
@@ -33,33 +34,10 @@
 namespace
 {
     namespace v1 = gitstar::v1;
+    using gitstar::load::percentile;
+    using gitstar::load::summarise;
+    using gitstar::load::unixNanos;
     namespace dds = gitstar::dds;
-
-    std::int64_t unixNanos()
-    {
-        return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
-            .count();
-    }
-
-    double percentile(std::vector<double> values, double p)
-    {
-        if (values.empty())
-        {
-            return std::nan("");
-        }
-        std::sort(values.begin(), values.end());
-        const double rank = p / 100.0 * static_cast<double>(values.size() - 1);
-        const auto low = static_cast<std::size_t>(std::floor(rank));
-        const auto high = std::min(values.size() - 1, low + 1);
-        return values[low] + (rank - static_cast<double>(low)) * (values[high] - values[low]);
-    }
-
-    void summarise(const std::string &what, const std::vector<double> &valuesSeconds)
-    {
-        std::printf("%-46s n=%-5zu p50=%8.3f ms  p90=%8.3f ms  p99=%8.3f ms  max=%8.3f ms\n", what.c_str(),
-                    valuesSeconds.size(), 1e3 * percentile(valuesSeconds, 50), 1e3 * percentile(valuesSeconds, 90),
-                    1e3 * percentile(valuesSeconds, 99), 1e3 * percentile(valuesSeconds, 100));
-    }
 
     /** A plan_updates subscriber on its own thread: remembers when each (request id, sequence) was taken. The
         stamp is taken right after the wait set wakes, before any decoding of ours. */

@@ -10,6 +10,7 @@
 #include "gitstar/planner/bench/PlannerFactory.h"
 #include "gitstar/planner/heuristic/Builtins.h"
 #include "gitstar/server/PlanningService.h"
+#include "gitstar/server/StatusNames.h"
 #include "gitstar/server/Validation.h"
 
 namespace gitstar
@@ -18,29 +19,6 @@ namespace gitstar
     {
         namespace
         {
-            const char *codeName(grpc::StatusCode code)
-            {
-                switch (code)
-                {
-                    case grpc::StatusCode::OK:
-                        return "OK";
-                    case grpc::StatusCode::CANCELLED:
-                        return "CANCELLED";
-                    case grpc::StatusCode::INVALID_ARGUMENT:
-                        return "INVALID_ARGUMENT";
-                    case grpc::StatusCode::DEADLINE_EXCEEDED:
-                        return "DEADLINE_EXCEEDED";
-                    case grpc::StatusCode::NOT_FOUND:
-                        return "NOT_FOUND";
-                    case grpc::StatusCode::RESOURCE_EXHAUSTED:
-                        return "RESOURCE_EXHAUSTED";
-                    case grpc::StatusCode::UNAVAILABLE:
-                        return "UNAVAILABLE";
-                    default:
-                        return "INTERNAL";
-                }
-            }
-
             std::string logId(const v1::EvaluateRequest &request)
             {
                 return request.request_id().empty() ? "-" : request.request_id().substr(0, 128);
@@ -134,7 +112,7 @@ namespace gitstar
                 {
                     fill(*response_);
                 }
-                metrics_.countEvaluation(codeName(status.error_code()));
+                metrics_.countEvaluation(statusCodeName(status.error_code()));
                 call_->Finish(status);
                 return true;
             }
@@ -328,9 +306,9 @@ namespace gitstar
         {
             auto refuse = [&](const grpc::Status &status)
             {
-                metrics_.countEvaluation(codeName(status.error_code()));
+                metrics_.countEvaluation(statusCodeName(status.error_code()));
                 spdlog::info("evaluate request_id={} outcome={} message=\"{}\"", logId(*request),
-                             codeName(status.error_code()), status.error_message());
+                             statusCodeName(status.error_code()), status.error_message());
                 auto *reactor = context->DefaultReactor();
                 reactor->Finish(status);
                 return reactor;

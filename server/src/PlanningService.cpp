@@ -12,6 +12,7 @@
 #include "gitstar/planner/scene/BuiltinScenes.h"
 #include "gitstar/planner/scene/SceneHash.h"
 #include "gitstar/server/LatestWinsSlot.h"
+#include "gitstar/server/StatusNames.h"
 
 namespace gitstar
 {
@@ -24,33 +25,6 @@ namespace gitstar
                 return std::chrono::duration_cast<std::chrono::nanoseconds>(
                            std::chrono::system_clock::now().time_since_epoch())
                     .count();
-            }
-
-            std::string statusName(grpc::StatusCode code)
-            {
-                switch (code)
-                {
-                    case grpc::StatusCode::OK:
-                        return "OK";
-                    case grpc::StatusCode::INVALID_ARGUMENT:
-                        return "INVALID_ARGUMENT";
-                    case grpc::StatusCode::NOT_FOUND:
-                        return "NOT_FOUND";
-                    case grpc::StatusCode::RESOURCE_EXHAUSTED:
-                        return "RESOURCE_EXHAUSTED";
-                    case grpc::StatusCode::UNAVAILABLE:
-                        return "UNAVAILABLE";
-                    case grpc::StatusCode::FAILED_PRECONDITION:
-                        return "FAILED_PRECONDITION";
-                    case grpc::StatusCode::UNIMPLEMENTED:
-                        return "UNIMPLEMENTED";
-                    case grpc::StatusCode::CANCELLED:
-                        return "CANCELLED";
-                    case grpc::StatusCode::DEADLINE_EXCEEDED:
-                        return "DEADLINE_EXCEEDED";
-                    default:
-                        return "INTERNAL";
-                }
             }
 
             /** A plan refused before it was queued: finishes at once with the status. */
@@ -572,10 +546,10 @@ namespace gitstar
             const auto receivedUnixNanos = unixNanosNow();
             auto refuse = [&](const grpc::Status &status, const std::string &planner)
             {
-                metrics_.countPlanRequest(planner, statusName(status.error_code()));
+                metrics_.countPlanRequest(planner, statusCodeName(status.error_code()));
                 spdlog::info("plan request_id={} outcome={} message=\"{}\"",
                              request->request_id().empty() ? "-" : request->request_id().substr(0, 128),
-                             statusName(status.error_code()), status.error_message());
+                             statusCodeName(status.error_code()), status.error_message());
                 return new RefusedPlan(status);
             };
 
