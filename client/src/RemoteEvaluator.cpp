@@ -43,6 +43,8 @@ namespace gitstar
                 problem->set_resolution(job.problem.spec.resolution);
                 problem->set_label(job.problem.label);
                 request.set_budget_seconds(job.problem.budget);
+                request.set_clock(job.clock == bench::ClockKind::PlannerCpu ? v1::EVALUATION_CLOCK_PLANNER_CPU
+                                                                            : v1::EVALUATION_CLOCK_WALL);
                 for (const std::uint32_t seed : job.seeds)
                 {
                     request.add_seeds(seed);

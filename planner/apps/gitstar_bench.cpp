@@ -56,6 +56,7 @@ namespace
         std::string format{"table"};
         std::string omplLog;
         std::string plot;
+        std::string clock{"wall"};
         bool verbose{false};
     };
 
@@ -213,6 +214,7 @@ namespace
         const std::vector<std::string> planners = parsePlanners(arguments, *problem);
         const double budget = arguments.time ? *arguments.time : problem->defaultBudget();
         const auto firstSeed = static_cast<std::uint32_t>(arguments.seed);
+        const gitstar::bench::ClockKind clock = gitstar::bench::clockKindFromString(arguments.clock);
 
         const gitstar::bench::Runner runner;
         Progress progress;
@@ -228,6 +230,7 @@ namespace
                 request.problem = problem;
                 request.planner = planner;
                 request.budget = budget;
+                request.clock = clock;
                 // Run i of every planner uses the same seed, so planners are compared on the same seeds.
                 request.seed = firstSeed + static_cast<std::uint32_t>(i);
                 plannerRuns.runs.push_back(runner.run(request));
@@ -244,6 +247,7 @@ namespace
         report.label = problem->label();
         report.dimension = problem->dimension();
         report.budget = budget;
+        report.clock = clock;
         report.runs = static_cast<unsigned int>(arguments.runs);
         report.resolution = arguments.resolution;
         report.seed = firstSeed;
@@ -325,6 +329,11 @@ int main(int argc, char **argv)
     app.add_option("--resolution", arguments.resolution, "validity-checking resolution, fraction of max extent")
         ->capture_default_str();
     app.add_option("--format", arguments.format, "table|csv|json")->capture_default_str();
+    app.add_option("--clock", arguments.clock,
+                   "what --time and every reported time count: wall (seconds) or cpu (CPU seconds of the planner "
+                   "thread, for a machine shared with other work)")
+        ->check(CLI::IsMember({"wall", "cpu"}))
+        ->capture_default_str();
     app.add_option("--ompl-log", arguments.omplLog, "also write an ompl::tools::Benchmark log to this file");
     app.add_option("--plot", arguments.plot, "also draw median cost and success over time into this PNG");
     app.add_flag("--verbose", arguments.verbose, "show OMPL's informational output");

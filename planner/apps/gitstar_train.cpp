@@ -72,6 +72,7 @@ int main(int argc, char **argv)
     double budgetScale = 1.0;
     bool noSimplify = false;
     bool verbose = false;
+    std::string clock = "wall";
 
     app.add_option("--out", out, "Output directory")->required();
     auto *population =
@@ -97,6 +98,11 @@ int main(int argc, char **argv)
     app.add_option("--budget-hours", budgetHours, "Wall-clock budget; no generation is started that would overrun it");
     app.add_option("--budget-scale", budgetScale, "Multiplies every per-run planning budget")
         ->check(CLI::PositiveNumber);
+    app.add_option("--clock", clock,
+                   "What run budgets and times count: wall (seconds) or cpu (CPU seconds of the planner thread, so "
+                   "that other work on the machine does not distort the fitness)")
+        ->check(CLI::IsMember({"wall", "cpu"}))
+        ->capture_default_str();
     app.add_option("--early-runs", options.earlyRuns, "Runs per problem in the first --early-generations generations");
     app.add_option("--early-generations", options.earlyGenerations, "Generations that use --early-runs");
     app.add_option("--finalists", options.finalistCount, "Hall-of-fame members re-evaluated at the end");
@@ -118,6 +124,7 @@ int main(int argc, char **argv)
     options.initialisation.maxDepth = options.variation.maxDepth;
     options.simplifyOffspring = !noSimplify;
     options.wallClockBudget = budgetHours * 3600.0;
+    options.fitness.clock = gitstar::bench::clockKindFromString(clock);
 
     try
     {

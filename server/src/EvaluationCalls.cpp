@@ -279,6 +279,18 @@ namespace gitstar
                 return invalidField("budget_seconds", message.str());
             }
             job.problem.budget = request.budget_seconds();
+            switch (request.clock())
+            {
+                case v1::EVALUATION_CLOCK_WALL:
+                    job.clock = bench::ClockKind::Wall;
+                    break;
+                case v1::EVALUATION_CLOCK_PLANNER_CPU:
+                    job.clock = bench::ClockKind::PlannerCpu;
+                    break;
+                default:
+                    return invalidField("clock", "is " + std::to_string(request.clock()) +
+                                                     "; use EVALUATION_CLOCK_WALL or EVALUATION_CLOCK_PLANNER_CPU");
+            }
             if (request.seeds_size() == 0)
             {
                 return invalidField("seeds", "is empty; give one seed per run");

@@ -119,6 +119,8 @@ namespace
              grpc::StatusCode::INVALID_ARGUMENT, "seeds:"},
             {"huge request id", [](auto &r) { r.set_request_id(std::string(1000, 'x')); },
              grpc::StatusCode::INVALID_ARGUMENT, "request_id:"},
+            {"unknown clock", [](auto &r) { r.set_clock(static_cast<v1::EvaluationClock>(7)); },
+             grpc::StatusCode::INVALID_ARGUMENT, "clock:"},
         };
         for (const Case &bad : cases)
         {
@@ -189,6 +191,25 @@ namespace
             {
                 EXPECT_NEAR(r[metric], l[metric], 1e-5 * std::max(1.0, std::abs(l[metric]))) << rgp::metricName(metric);
             }
+        }
+
+        // A job on the planner's CPU clock runs on the server too, and each run's time stays within its budget
+        // on that clock.
+        {
+            v1::EvaluateResponse cpuResponse;
+            v1::EvaluateRequest cpuRequest = goodRequest();
+            cpuRequest.set_clock(v1::EVALUATION_CLOCK_PLANNER_CPU);
+            ASSERT_TRUE(server.client().evaluate(cpuRequest, cpuResponse, 60.0).ok());
+            ASSERT_TRUE(cpuResponse.ok()) << cpuResponse.error();
+            ASSERT_EQ(cpuResponse.runs_size(), 2);
+            for (const v1::EvaluationRun &run : cpuResponse.runs())
+            {
+                if (run.success())
+                {
+                    EXPECT_LE(run.initial_time(), 0.05);
+                }
+            }
+            EXPECT_GE(cpuResponse.seconds(), 2 * 0.05);
         }
 
         // The response's own metrics are the summary of its runs, in the trainer's column order.

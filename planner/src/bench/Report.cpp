@@ -74,8 +74,10 @@ namespace gitstar
         {
             std::ostringstream out;
             out << report.label << " (" << report.problem << ", R^" << report.dimension << "), " << report.runs
-                << " runs of " << number(report.budget) << " s, resolution " << number(report.resolution) << ", seeds "
-                << report.seed << ".." << report.seed + report.runs - 1u << "\n";
+                << " runs of " << number(report.budget)
+                << (report.clock == ClockKind::PlannerCpu ? " CPU s of the planner thread" : " s") << ", resolution "
+                << number(report.resolution) << ", seeds " << report.seed << ".." << report.seed + report.runs - 1u
+                << "\n";
             out << "t_init, c_init, c_final: min / median / max, failed runs count as inf. ratio: median t_init / "
                    "best median t_init of bitstar, abitstar, aitstar\n";
             const int plannerWidth = 16;
@@ -134,7 +136,8 @@ namespace gitstar
             const nlohmann::json document{
                 {"problem", report.problem}, {"label", report.label},       {"dim", report.dimension},
                 {"time", report.budget},     {"runs", report.runs},         {"resolution", report.resolution},
-                {"seed", report.seed},       {"instance", report.instance}, {"results", results}};
+                {"seed", report.seed},       {"instance", report.instance}, {"clock", toString(report.clock)},
+                {"results", results}};
             return document.dump(2) + "\n";
         }
     }  // namespace bench

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -77,9 +78,7 @@ namespace gitstar
             si->setStateValidityChecker(counter);
             si->setup();
 
-            const RunClock clock;
-            const auto deadline = clock.start() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                      std::chrono::duration<double>(request.budget));
+            const RunClock clock(request.clock);
             SolutionMonitor monitor(pdef, clock, options_.pollPeriod);
             pdef->setIntermediateSolutionCallback(
                 [&monitor, &clock](const ompl::base::Planner *, const std::vector<const ompl::base::State *> &,
@@ -101,9 +100,10 @@ namespace gitstar
             }
 
             const std::function<bool()> cancelled = request.cancelled;
+            // OMPL calls the condition from the planner thread only, so the deadline's state needs no lock.
+            auto deadline = std::make_shared<BudgetDeadline>(clock, request.budget);
             const ompl::base::PlannerTerminationCondition ptc(
-                [deadline, cancelled]
-                { return std::chrono::steady_clock::now() >= deadline || (cancelled && cancelled()); });
+                [deadline, cancelled] { return deadline->reached() || (cancelled && cancelled()); });
             const ompl::base::PlannerStatus status = planner->solve(ptc);
             result.totalTime = clock.elapsed();
             monitor.watch(nullptr);

@@ -47,7 +47,7 @@ namespace gitstar
                     const std::string key = BaselineCache::key(options_.baselinePlanner, problem, context.seeds);
                     if (!baselines_.find(key) && std::find(keys.begin(), keys.end(), key) == keys.end())
                     {
-                        jobs.push_back({options_.baselinePlanner, "", problem, context.seeds});
+                        jobs.push_back({options_.baselinePlanner, "", problem, context.seeds, options_.clock});
                         keys.push_back(key);
                     }
                 }
@@ -128,7 +128,8 @@ namespace gitstar
                     }
                     for (const ProblemEntry &problem : segment.problems)
                     {
-                        jobs.push_back({options_.candidatePlanner, pending[p].toString(), problem, context.seeds});
+                        jobs.push_back(
+                            {options_.candidatePlanner, pending[p].toString(), problem, context.seeds, options_.clock});
                         owner.push_back(p);
                     }
                 }

@@ -60,6 +60,7 @@ namespace gitstar
             PlannerFactory::validate(prepared.request.planner);
             prepared.request.problem = problems.get(job.problem.spec);
             prepared.request.budget = job.problem.budget;
+            prepared.request.clock = job.clock;
             prepared.seeds = job.seeds;
             return prepared;
         }

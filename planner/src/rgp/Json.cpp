@@ -296,6 +296,7 @@ namespace gitstar
                 {"variation_max_depth", options.variation.maxDepth},
                 {"baseline_planner", options.fitness.baselinePlanner},
                 {"candidate_planner", options.fitness.candidatePlanner},
+                {"clock", bench::toString(options.fitness.clock)},
                 {"reward",
                  {{"initial_score", reward.initialScore},
                   {"weights", weights},
@@ -336,6 +337,8 @@ namespace gitstar
             options.variation.maxDepth = in.at("variation_max_depth").get<std::size_t>();
             options.fitness.baselinePlanner = in.at("baseline_planner").get<std::string>();
             options.fitness.candidatePlanner = in.at("candidate_planner").get<std::string>();
+            // Checkpoints written before the option existed measured wall-clock time.
+            options.fitness.clock = bench::clockKindFromString(in.value("clock", std::string("wall")));
             const json &reward = in.at("reward");
             options.fitness.reward.initialScore = reward.at("initial_score").get<double>();
             const json &weights = reward.at("weights");

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "gitstar/planner/bench/RunClock.h"
 #include "gitstar/planner/bench/Statistics.h"
 
 namespace gitstar
@@ -21,6 +22,8 @@ namespace gitstar
             std::string label;
             unsigned int dimension{0u};
             double budget{0.0};
+            /** What the budget and the times count. */
+            ClockKind clock{ClockKind::Wall};
             unsigned int runs{0u};
             double resolution{0.0};
             std::uint32_t seed{0u};

@@ -8,6 +8,7 @@
 
 #include <ompl/base/Planner.h>
 
+#include "gitstar/planner/bench/RunClock.h"
 #include "gitstar/planner/bench/RunResult.h"
 #include "gitstar/planner/problems/Problem.h"
 
@@ -24,8 +25,11 @@ namespace gitstar
             problems::ProblemPtr problem;
             /** A PlannerFactory name such as "aitstar" or "gitstar:paper"; also the name results carry. */
             std::string planner;
-            /** Seconds, counting planner construction and setup. */
+            /** Seconds on `clock`, counting planner construction and setup. */
             double budget{1.0};
+            /** What the budget and every time of the result count: wall-clock seconds, or the planner thread's
+                CPU seconds (for training and benchmarks on a shared machine; see ClockKind). */
+            ClockKind clock{ClockKind::Wall};
             /** Seeds OMPL's random numbers for this run; see Runner. */
             std::uint32_t seed{1u};
             /** Optional: builds the planner instead of PlannerFactory::create(planner, si), e.g. for a heuristic

@@ -10,29 +10,13 @@
 
 #include <ompl/base/ProblemDefinition.h>
 
+#include "gitstar/planner/bench/RunClock.h"
 #include "gitstar/planner/bench/RunResult.h"
 
 namespace gitstar
 {
     namespace bench
     {
-        /** A run's clock: seconds since construction, on the steady clock. */
-        class RunClock
-        {
-        public:
-            RunClock() : start_(std::chrono::steady_clock::now()) {}
-
-            double elapsed() const
-            {
-                return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-            }
-
-            std::chrono::steady_clock::time_point start() const { return start_; }
-
-        private:
-            std::chrono::steady_clock::time_point start_;
-        };
-
         /** Observes a planner's solutions from outside, as PDT does, so that the time of each improvement does not
             depend on when (or whether) the planner reports it.
 

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "gitstar/planner/bench/RunClock.h"
 #include "gitstar/planner/rgp/Metrics.h"
 #include "gitstar/planner/rgp/TrainingSet.h"
 
@@ -22,6 +23,8 @@ namespace gitstar
             ProblemEntry problem;
             /** One run per seed, in this order. */
             std::vector<std::uint32_t> seeds;
+            /** What the budget and the measured times count. */
+            bench::ClockKind clock{bench::ClockKind::Wall};
         };
 
         /** What a job produced. */

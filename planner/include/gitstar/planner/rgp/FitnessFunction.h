@@ -50,6 +50,8 @@ namespace gitstar
                 std::string candidatePlanner{"gitstar"};
                 RewardParameters reward{};
                 PenaltyParameters penalty{};
+                /** What every run's budget and times count (gitstar-train --clock). */
+                bench::ClockKind clock{bench::ClockKind::Wall};
             };
 
             FitnessFunction(Options options, Evaluator &evaluator, FitnessCache &cache, BaselineCache &baselines);
