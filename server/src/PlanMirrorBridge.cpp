@@ -2,6 +2,7 @@
 
 #ifdef GITSTAR_HAVE_DDS
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -141,17 +142,35 @@ namespace gitstar
 
         void PlanMirrorBridge::onStart(const PlanJob &job) noexcept
         {
+            publishStateWithoutUpdates(job, dds::PlanState::Running, "", "start");
+        }
+
+        void PlanMirrorBridge::onQueued(const PlanJob &job) noexcept
+        {
+            publishStateWithoutUpdates(job, dds::PlanState::Queued, "", "queued");
+        }
+
+        void PlanMirrorBridge::onWithdrawn(const PlanJob &job) noexcept
+        {
+            publishStateWithoutUpdates(job, dds::PlanState::Cancelled, v1::ResultCode_Name(v1::CANCELLED), "withdrawn");
+        }
+
+        void PlanMirrorBridge::publishStateWithoutUpdates(const PlanJob &job, dds::PlanState state,
+                                                          const std::string &resultCode, const char *event) noexcept
+        {
             try
             {
                 dds::StatusRecord status;
                 status.requestId = job.request.request_id();
-                status.state = dds::PlanState::Running;
+                status.state = state;
+                status.resultCode = resultCode;
                 status.planner = job.plannerId;
+                status.elapsedSeconds = std::chrono::duration<double>(SteadyClock::now() - job.received).count();
                 countFailures(mirror_.publishStatus(status));
             }
             catch (const std::exception &error)
             {
-                spdlog::warn("dds mirror request_id={} skipped the start status: {}", job.request.request_id(),
+                spdlog::warn("dds mirror request_id={} skipped the {} status: {}", job.request.request_id(), event,
                              error.what());
                 countFailures(1);
             }

@@ -425,8 +425,10 @@ namespace gitstar
         void PlanRunner::run(const PlanSessionPtr &session)
         {
             const PlanJob &job = session->job();
-            if (startObserver_)
+            // A plan cancelled while it waited goes straight to its FINAL: it never ran.
+            if (startObserver_ && !session->cancelled())
             {
+                const auto reports = session->lockStateReports();
                 startObserver_(job);
             }
             const auto &jointNames = job.world->jointNames();

@@ -50,9 +50,17 @@ namespace gitstar
                 /** Queues the job; returns false (and finishes the stream) if the queue is full. */
                 bool admit()
                 {
-                    if (service_.pool().trySubmit(session_))
                     {
-                        return true;
+                        // Reported while locked: a worker that takes the plan at once reports its start after this.
+                        const auto reports = session_->lockStateReports();
+                        if (service_.pool().trySubmit(session_))
+                        {
+                            if (PlanQueueObserver *observer = service_.queueObserver())
+                            {
+                                observer->onQueued(session_->job());
+                            }
+                            return true;
+                        }
                     }
                     std::ostringstream message;
                     message << "admission queue is full (" << service_.pool().workers() << " workers busy, "
@@ -100,10 +108,20 @@ namespace gitstar
                 void OnCancel() override
                 {
                     session_->cancel(CancelReason::Client);
+                    bool withdrawn = false;
+                    {
+                        const auto reports = session_->lockStateReports();
+                        withdrawn = service_.pool().withdraw(session_);
+                        // It will never run, so no FINAL will report its end: report it here.
+                        if (withdrawn && service_.queueObserver() != nullptr)
+                        {
+                            service_.queueObserver()->onWithdrawn(session_->job());
+                        }
+                    }
                     std::lock_guard<std::recursive_mutex> lock(mutex_);
                     // A job still in the queue will never write; one that is running ends with a FINAL whose
                     // write fails, which finishes the stream in OnWriteDone.
-                    if (service_.pool().withdraw(session_) && !slot_.writing())
+                    if (withdrawn && !slot_.writing())
                     {
                         slot_.close();
                         finishOnce(grpc::Status(grpc::StatusCode::CANCELLED, "cancelled before planning started"));
@@ -192,11 +210,12 @@ namespace gitstar
         }
 
         PlanningService::PlanningService(ServiceSettings settings, WorkerPool &pool, SceneCache &cache,
-                                         Metrics &metrics)
+                                         Metrics &metrics, PlanQueueObserver *queueObserver)
             : settings_(std::move(settings)),
               pool_(pool),
               cache_(cache),
               metrics_(metrics),
+              queueObserver_(queueObserver),
               evaluations_(EvaluationLimits{settings_.limits.maxBudget, settings_.maxEvaluationRuns}, pool, metrics)
         {
             if (settings_.defaultPlanner.empty())

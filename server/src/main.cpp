@@ -243,7 +243,11 @@ int main(int argc, char **argv)
     settings.defaultPlanner = options.defaultPlanner;
     settings.maxMessageBytes = options.maxMessageBytes;
     settings.maxEvaluationRuns = options.maxEvaluationRuns;
-    PlanningService service(settings, pool, cache, metrics);
+    PlanQueueObserver *queueObserver = nullptr;
+#ifdef GITSTAR_HAVE_DDS
+    queueObserver = mirrorBridge.get();
+#endif
+    PlanningService service(settings, pool, cache, metrics, queueObserver);
 
     std::unique_ptr<prometheus::Exposer> exposer;
     std::string metricsAddress = "off";

@@ -210,6 +210,37 @@ TEST(PlanMirrorBridge, StartPublishesRunningWithoutUpdates)
     EXPECT_EQ(mirror.statuses[0].planner, "eitstar");
 }
 
+TEST(PlanMirrorBridge, QueuedPlansAreQueuedAndWithdrawnOnesCancelledWithoutUpdates)
+{
+    RecordingMirror mirror;
+    Metrics metrics = makeMetrics();
+    PlanMirrorBridge bridge(mirror, metrics, builtinRobotLimits());
+    PlanJob job = makeJob(0, 0, false);
+    job.plannerId = "rrtstar";
+    job.received = SteadyClock::now();
+    PlanQueueObserver &observer = bridge;  // what the service holds
+    observer.onQueued(job);
+    observer.onWithdrawn(job);
+    EXPECT_TRUE(mirror.updates.empty()) << "queueing sends no update and no trajectory";
+    ASSERT_EQ(mirror.statuses.size(), 2u);
+    EXPECT_EQ(mirror.statuses[0].requestId, "r-1");
+    EXPECT_EQ(mirror.statuses[0].state, dds::PlanState::Queued);
+    EXPECT_EQ(mirror.statuses[0].resultCode, "");
+    EXPECT_EQ(mirror.statuses[0].planner, "rrtstar");
+    EXPECT_EQ(mirror.statuses[0].updates, 0u);
+    EXPECT_GE(mirror.statuses[0].elapsedSeconds, 0.0);
+    EXPECT_EQ(mirror.statuses[1].state, dds::PlanState::Cancelled);
+    EXPECT_EQ(mirror.statuses[1].resultCode, "CANCELLED");
+    EXPECT_EQ(mirror.statuses[1].planner, "rrtstar");
+    EXPECT_EQ(mirror.statuses[1].updates, 0u);
+    EXPECT_GE(mirror.statuses[1].elapsedSeconds, mirror.statuses[0].elapsedSeconds);
+
+    mirror.failuresPerCall = 1;
+    EXPECT_NO_THROW(observer.onQueued(job));
+    EXPECT_NO_THROW(observer.onWithdrawn(job));
+    EXPECT_EQ(scrapedCounter(metrics, "gitstar_dds_publish_errors_total"), 2.0);
+}
+
 TEST(PlanMirrorBridge, FinalStatesFollowTheResultCode)
 {
     RecordingMirror mirror;

@@ -11,6 +11,7 @@
 #include "gitstar/dds/PlanMirror.h"
 #include "gitstar/planner/timing/RobotJointLimits.h"
 #include "gitstar/server/Metrics.h"
+#include "gitstar/server/PlanQueueObserver.h"
 #include "gitstar/server/PlanSession.h"
 
 namespace gitstar
@@ -21,7 +22,7 @@ namespace gitstar
             the plan's status, and (for robots whose limits the server knows) the limits and the request's
             trajectory options that turn the path into a timed trajectory. A run-time mirror failure is logged
             and counted in gitstar_dds_publish_errors_total; it never reaches the plan. */
-        class PlanMirrorBridge
+        class PlanMirrorBridge : public PlanQueueObserver
         {
         public:
             /** robotLimits: the velocity and acceleration limits of the server's built-in robots by joint name
@@ -38,6 +39,12 @@ namespace gitstar
                 plan before its first solution. */
             void onStart(const PlanJob &job) noexcept;
 
+            /** Publishes QUEUED with no updates yet when the plan enters the worker queue. */
+            void onQueued(const PlanJob &job) noexcept override;
+
+            /** Publishes CANCELLED for a plan taken back out of the queue: it never runs, so no FINAL follows. */
+            void onWithdrawn(const PlanJob &job) noexcept override;
+
             /** Limits and scaling for a plan of this request over these joints, or nothing when a joint has no
                 known limits. Scaling factors of 0 (unset) mean 1.0. */
             std::optional<dds::TrajectoryTiming> timingFor(const std::vector<std::string> &jointNames,
@@ -45,6 +52,9 @@ namespace gitstar
 
         private:
             void countFailures(std::uint32_t failures) noexcept;
+            /** A status with no updates yet; what is logged names the event when it cannot be published. */
+            void publishStateWithoutUpdates(const PlanJob &job, dds::PlanState state, const std::string &resultCode,
+                                            const char *event) noexcept;
 
             dds::PlanMirror &mirror_;
             Metrics &metrics_;

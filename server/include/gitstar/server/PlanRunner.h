@@ -26,7 +26,8 @@ namespace gitstar
             /** Sees every update a plan sends, on the planner thread, after it went to the stream; for mirrors
                 such as DDS. Must not block for long. */
             using UpdateObserver = std::function<void(const PlanJob &job, const v1::PlanUpdate &update)>;
-            /** Sees each plan when a worker starts it, before any update; for mirrors that report plan state. */
+            /** Sees each plan when a worker starts it, before any update, unless it was cancelled while queued;
+                for mirrors that report plan state. Called with the session's state reports locked. */
             using StartObserver = std::function<void(const PlanJob &job)>;
 
             PlanRunner(unsigned int workerIndex, Metrics &metrics, UpdateObserver observer = {},

@@ -96,6 +96,10 @@ namespace gitstar
                 sink_ = sink;
             }
 
+            /** Held while the plan's state is reported (queued by the RPC, started by a worker, withdrawn by the
+                RPC), so that observers on different threads report those states in the order they happened. */
+            std::unique_lock<std::mutex> lockStateReports() { return std::unique_lock<std::mutex>(stateReports_); }
+
             /** After this returns, publish() never touches the sink again. */
             void detach()
             {
@@ -108,6 +112,7 @@ namespace gitstar
             std::atomic<int> cancel_{0};
             std::mutex sinkMutex_;
             UpdateSink *sink_{nullptr};
+            std::mutex stateReports_;
         };
 
         using PlanSessionPtr = std::shared_ptr<PlanSession>;

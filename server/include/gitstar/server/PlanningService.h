@@ -13,6 +13,7 @@
 #include "gitstar/server/EvaluationCalls.h"
 #include "gitstar/server/LruByteCache.h"
 #include "gitstar/server/Metrics.h"
+#include "gitstar/server/PlanQueueObserver.h"
 #include "gitstar/server/PlanSession.h"
 #include "gitstar/server/SceneGeometry.h"
 #include "gitstar/server/UrdfRobotWorld.h"
@@ -53,7 +54,9 @@ namespace gitstar
         class PlanningService final : public v1::PlanningService::CallbackService
         {
         public:
-            PlanningService(ServiceSettings settings, WorkerPool &pool, SceneCache &cache, Metrics &metrics);
+            /** queueObserver (optional, e.g. the DDS mirror) must outlive the service. */
+            PlanningService(ServiceSettings settings, WorkerPool &pool, SceneCache &cache, Metrics &metrics,
+                            PlanQueueObserver *queueObserver = nullptr);
 
             grpc::ServerUnaryReactor *PutScene(grpc::CallbackServerContext *context, const v1::Scene *request,
                                                v1::SceneRef *response) override;
@@ -94,6 +97,8 @@ namespace gitstar
 
             Metrics &metrics() { return metrics_; }
             WorkerPool &pool() { return pool_; }
+            /** nullptr when nothing watches the queue. */
+            PlanQueueObserver *queueObserver() { return queueObserver_; }
 
         private:
             grpc::Status storeScene(const v1::Scene &scene, const std::string &field, SceneGeometryPtr &stored,
@@ -103,6 +108,7 @@ namespace gitstar
             WorkerPool &pool_;
             SceneCache &cache_;
             Metrics &metrics_;
+            PlanQueueObserver *queueObserver_;
             ProblemCatalog problems_;
             /** Parsed URDF robots with their scene's library geometry: 64 MiB beyond the scene cache. */
             UrdfWorldCache urdfWorlds_{std::size_t{64} << 20u};
