@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <utility>
 
 #include <google/protobuf/text_format.h>
 #include <google/protobuf/util/json_util.h>
@@ -229,6 +230,18 @@ int main(int argc, char **argv)
     plan->add_option("--format", format, "text or json (one JSON object per update per line)")
         ->check(CLI::IsMember({"text", "json"}))
         ->capture_default_str();
+    // PlanRequest.trajectory: only a server with --dds uses them, to time the trajectories it publishes.
+    double velocityScaling = 0.0, accelerationScaling = 0.0;
+    bool publishImprovements = false;
+    plan->add_option("--velocity-scaling", velocityScaling,
+                     "DDS trajectories: fraction of every joint's velocity limit, in (0, 1] (default 1)")
+        ->group("Trajectory (servers with --dds)");
+    plan->add_option("--acceleration-scaling", accelerationScaling,
+                     "DDS trajectories: fraction of every joint's acceleration limit, in (0, 1] (default 1)")
+        ->group("Trajectory (servers with --dds)");
+    plan->add_flag("--publish-improvements", publishImprovements,
+                   "DDS trajectories: publish a timed trajectory for every improvement, not only the final path")
+        ->group("Trajectory (servers with --dds)");
 
     CLI11_PARSE(app, argc, argv);
     std::unique_ptr<Client> connected;
@@ -415,6 +428,23 @@ int main(int argc, char **argv)
     request.set_min_update_interval(minInterval);
     request.set_seed(seed);
     request.set_simplify(simplify);
+    // The server validates these too and stays the authority; checking here names the flag, not the field.
+    for (const auto &[flag, factor] : {std::pair<const char *, double>{"--velocity-scaling", velocityScaling},
+                                       std::pair<const char *, double>{"--acceleration-scaling", accelerationScaling}})
+    {
+        if (plan->count(flag) != 0 && !(factor > 0.0 && factor <= 1.0))
+        {
+            std::cerr << "error: " << flag << ": " << factor
+                      << " is not in (0, 1]; give the fraction of the robot's limits to move at, e.g. 0.5\n";
+            return 2;
+        }
+    }
+    if (plan->count("--velocity-scaling") != 0 || plan->count("--acceleration-scaling") != 0 || publishImprovements)
+    {
+        request.mutable_trajectory()->set_velocity_scaling(velocityScaling);
+        request.mutable_trajectory()->set_acceleration_scaling(accelerationScaling);
+        request.mutable_trajectory()->set_publish_improvements(publishImprovements);
+    }
 
     const bool json = format == "json";
     double previousCost = std::nan("");

@@ -10,8 +10,11 @@ Plans on a built-in problem and prints every streamed improvement, then the fina
 With TLS (--tls-ca), mutual TLS (--tls-cert, --tls-key) and a bearer token (--token-file), as the C++ CLI
 takes them; see docs/deploy.md §6.
 
+--velocity-scaling, --acceleration-scaling and --publish-improvements set PlanRequest.trajectory, which a server
+with --dds uses to time the trajectories it publishes (docs/dds.md).
+
 Exit status: 0 if the FINAL update says SUCCESS, 3 for another result code, 1 for a gRPC error, 2 for an
-unreadable file.
+unreadable file or a bad option.
 """
 import argparse
 import json
@@ -59,7 +62,20 @@ def main() -> int:
     parser.add_argument("--tls-key", help="PEM private key of --tls-cert")
     parser.add_argument("--tls-server-name", help="name the server certificate must carry, if not the host")
     parser.add_argument("--token-file", help="file holding the bearer token the server requires")
+    trajectory = parser.add_argument_group("trajectory (servers with --dds)")
+    trajectory.add_argument("--velocity-scaling", type=float,
+                            help="fraction of every joint's velocity limit, in (0, 1] (default 1)")
+    trajectory.add_argument("--acceleration-scaling", type=float,
+                            help="fraction of every joint's acceleration limit, in (0, 1] (default 1)")
+    trajectory.add_argument("--publish-improvements", action="store_true",
+                            help="publish a timed trajectory for every improvement, not only the final path")
     args = parser.parse_args()
+    # The server validates these too and stays the authority; checking here names the flag, not the field.
+    for flag, factor in (("--velocity-scaling", args.velocity_scaling),
+                         ("--acceleration-scaling", args.acceleration_scaling)):
+        if factor is not None and not 0.0 < factor <= 1.0:
+            parser.error(f"{flag}: {factor} is not in (0, 1]; give the fraction of the robot's limits "
+                         "to move at, e.g. 0.5")
 
     try:
         channel, metadata = open_channel(args)
@@ -81,6 +97,11 @@ def main() -> int:
                 planner_id=args.planner,
                 allowed_planning_time=args.time,
             )
+            if args.velocity_scaling is not None or args.acceleration_scaling is not None \
+                    or args.publish_improvements:
+                request.trajectory.velocity_scaling = args.velocity_scaling or 0.0
+                request.trajectory.acceleration_scaling = args.acceleration_scaling or 0.0
+                request.trajectory.publish_improvements = args.publish_improvements
             final = None
             for update in stub.Plan(request, timeout=args.time + 30, metadata=metadata):
                 kind = planning_pb2.UpdateKind.Name(update.kind)

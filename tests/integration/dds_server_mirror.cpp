@@ -4,10 +4,15 @@
 // Built only together with the DDS mirror; otherwise this file is empty.
 #if __has_include("gitstar/dds/LoopbackConfig.h")
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <iterator>
+#include <map>
+#include <memory>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -22,6 +27,7 @@
 #include "gitstar/dds/Topic.h"
 #include "gitstar/dds/WaitSet.h"
 #include "gitstar/planner/timing/RobotJointLimits.h"
+#include "gitstar/planner/timing/StopAtWaypointsParameterization.h"
 #include "gitstar/server/PlanMirrorBridge.h"
 #include "service_test_support.h"
 #include "trajectory_msgs/msg/JointTrajectory.h"
@@ -443,6 +449,165 @@ TEST(DdsServerMirror, ImprovementsGetTrajectoriesOnlyWhenTheRequestAsks)
     }
 }
 
+namespace
+{
+    /** What a trajectory sample shows of how it was timed. */
+    struct TimedSample
+    {
+        std::vector<std::string> jointNames;
+        std::vector<std::vector<double>> rest;
+        double seconds;
+    };
+
+    /** Takes count trajectories (every one this reader has) within seconds; fewer when they do not come. */
+    std::vector<TimedSample> takeTrajectories(const dds::Participant &participant, const dds::Reader &reader,
+                                              std::size_t count, double seconds)
+    {
+        std::vector<TimedSample> taken;
+        dds::WaitSet waitSet(participant);
+        waitSet.attachDataAvailable(reader);
+        const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+        while (taken.size() < count && std::chrono::steady_clock::now() < until)
+        {
+            waitSet.wait(std::chrono::milliseconds(100));
+            const dds::LoanedSamples samples = reader.take();
+            for (std::size_t i = 0; i < samples.size(); ++i)
+            {
+                if (!samples.info(i).valid_data)
+                {
+                    continue;
+                }
+                const auto &trajectory = samples.sample<trajectory_msgs_msg_dds__JointTrajectory_>(i);
+                TimedSample sample;
+                for (std::uint32_t j = 0; j < trajectory.joint_names._length; ++j)
+                {
+                    sample.jointNames.emplace_back(trajectory.joint_names._buffer[j]);
+                }
+                sample.rest = restPoints(trajectory);
+                const auto &end = trajectory.points._buffer[trajectory.points._length - 1].time_from_start;
+                sample.seconds = static_cast<double>(end.sec) + 1e-9 * static_cast<double>(end.nanosec);
+                taken.push_back(std::move(sample));
+            }
+        }
+        return taken;
+    }
+
+    /** How long the server's timing takes for this trajectory's path at these scaling factors. */
+    double secondsAt(const TimedSample &sample, double velocityScaling, double accelerationScaling)
+    {
+        const timing::JointLimitTable table = server::builtinRobotLimits();
+        timing::JointLimits limits;
+        for (const std::string &name : sample.jointNames)
+        {
+            limits.maxVelocity.push_back(table.at(name).maxVelocity);
+            limits.maxAcceleration.push_back(table.at(name).maxAcceleration);
+        }
+        return timing::StopAtWaypointsParameterization()
+            .compute(sample.rest, limits, {velocityScaling, accelerationScaling})
+            .timeFromStart.back();
+    }
+
+    /** The last JSON line of a client's output that is a FINAL update, or null. */
+    nlohmann::json finalLine(const std::string &output)
+    {
+        std::istringstream lines(output);
+        nlohmann::json final;
+        for (std::string line; std::getline(lines, line);)
+        {
+            const nlohmann::json parsed = nlohmann::json::parse(line, nullptr, false);
+            if (!parsed.is_discarded() && parsed.is_object() && parsed.value("kind", "") == "FINAL")
+            {
+                final = parsed;
+            }
+        }
+        return final;
+    }
+}  // namespace
+
+TEST(DdsServerMirror, ClientTrajectoryFlagsReachTheServer)
+{
+    const int domain = testDomain(12);
+    ServerProcess server(serverArguments(domain));
+    ASSERT_TRUE(server.started());
+    setenv("CYCLONEDDS_URI", dds::loopbackConfig().c_str(), 1);
+    const dds::Participant participant(static_cast<std::uint32_t>(domain));
+    const dds::Topic topic(participant, trajectory_msgs_msg_dds__JointTrajectory__desc, "rt/gitstar/joint_trajectory");
+    dds::Qos qos = dds::qos::rosTrajectoryReader();
+    qos.keepLast(32);  // every improvement's trajectory, not only the latest
+    const dds::Reader reader(participant, topic, qos);
+    const auto matchUntil = std::chrono::steady_clock::now() + std::chrono::seconds(90);
+    while (reader.matchedWriters() <= 0 && std::chrono::steady_clock::now() < matchUntil)
+    {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    ASSERT_GT(reader.matchedWriters(), 0);
+    ASSERT_NO_FATAL_FAILURE(warmUpUntilDelivered(server, armRequest(""),
+                                                 [&](const std::string &)
+                                                 { return !takeTrajectories(participant, reader, 1, 10.0).empty(); }));
+
+    const std::string cli = std::string(GITSTAR_BINARY_DIR) + "/bin/gitstar --server " + server.address() +
+                            " plan --problem cup_placement --planner rrtconnect --time 20 --simplify --format json";
+
+    // Half the velocity and a quarter of the acceleration make every rest-to-rest segment, trapezoid or
+    // triangle, exactly twice as long: the whole trajectory takes twice the unscaled time of the same path.
+    const std::string scaled = runCommand(
+        cli + " --request-id dds-cli-scaled --velocity-scaling 0.5 --acceleration-scaling 0.25; echo exit=$?");
+    ASSERT_NE(scaled.find("exit=0"), std::string::npos) << scaled;
+    std::vector<TimedSample> taken = takeTrajectories(participant, reader, 1, 60.0);
+    ASSERT_EQ(taken.size(), 1u) << "the FINAL's trajectory only: --publish-improvements was not given";
+    EXPECT_NEAR(taken[0].seconds, secondsAt(taken[0], 0.5, 0.25), 1e-6);
+    EXPECT_NEAR(taken[0].seconds / secondsAt(taken[0], 1.0, 1.0), 2.0, 1e-6);
+
+    // --publish-improvements: one trajectory per update the server sent (the gRPC stream may coalesce some, the
+    // mirror sees them all), each at full speed.
+    const std::string improvements =
+        runCommand(cli + " --request-id dds-cli-improvements --publish-improvements; echo exit=$?");
+    ASSERT_NE(improvements.find("exit=0"), std::string::npos) << improvements;
+    const nlohmann::json final = finalLine(improvements);
+    ASSERT_FALSE(final.is_null()) << improvements;
+    const std::size_t updates = final.at("seq").get<std::size_t>();
+    ASSERT_GE(updates, 2u) << "a plan with an improvement before its FINAL tells the flag apart";
+    taken = takeTrajectories(participant, reader, updates, 60.0);
+    ASSERT_EQ(taken.size(), updates);
+    for (const TimedSample &sample : taken)
+    {
+        EXPECT_NEAR(sample.seconds, secondsAt(sample, 1.0, 1.0), 1e-6) << "unset scaling is 1.0";
+    }
+
+    // Out of (0, 1]: refused by the client before anything is sent, naming the flag.
+    for (const std::string &bad : {" --velocity-scaling 1.5", " --acceleration-scaling 0", " --velocity-scaling -0.2"})
+    {
+        const std::string refused = runCommand(cli + bad + " 2>&1; echo exit=$?");
+        EXPECT_NE(refused.find("exit=2"), std::string::npos) << bad << ": " << refused;
+        EXPECT_NE(refused.find("error: " + bad.substr(1, bad.find(' ', 1) - 1) + ": "), std::string::npos) << refused;
+        EXPECT_NE(refused.find("is not in (0, 1]"), std::string::npos) << refused;
+    }
+
+    // The Python example client takes the same flags.
+    const std::string pythonDir = std::string(GITSTAR_BINARY_DIR) + "/python";
+    if (access("/usr/bin/python3", X_OK) == 0 && access((pythonDir + "/gitstar_client.py").c_str(), R_OK) == 0)
+    {
+        const std::string python = "PYTHONPATH=" + pythonDir + " timeout 120 /usr/bin/python3 " + pythonDir +
+                                   "/gitstar_client.py --server " + server.address() +
+                                   " --problem cup_placement --dim 0 --planner rrtconnect --time 20 --json";
+        const std::string output =
+            runCommand(python +
+                       " --request-id dds-python-scaled --velocity-scaling 0.5 --acceleration-scaling 0.25"
+                       "; echo exit=$?");
+        ASSERT_NE(output.find("exit=0"), std::string::npos) << output;
+        taken = takeTrajectories(participant, reader, 1, 60.0);
+        ASSERT_EQ(taken.size(), 1u);
+        EXPECT_NEAR(taken[0].seconds / secondsAt(taken[0], 1.0, 1.0), 2.0, 1e-6);
+        const std::string refused = runCommand(python + " --acceleration-scaling 1.5 2>&1; echo exit=$?");
+        EXPECT_NE(refused.find("exit=2"), std::string::npos) << refused;
+        EXPECT_NE(refused.find("--acceleration-scaling: 1.5 is not in (0, 1]"), std::string::npos) << refused;
+    }
+    else
+    {
+        std::cerr << "no /usr/bin/python3 or no generated Python client in " << pythonDir << "; its part skipped\n";
+    }
+}
+
 TEST(DdsServerMirror, JointLimitsFileTightensTheTrajectory)
 {
     const int domain = testDomain(6);
@@ -638,14 +803,198 @@ TEST(DdsServerMirror, StatusShowsAPlanRunningBeforeItsFirstSolution)
             }
         }
     }
-    ASSERT_GE(seen.size(), 2u);
-    EXPECT_EQ(seen.front().state, gitstar_dds_PLAN_STATE_RUNNING);
-    EXPECT_EQ(seen.front().updates, 0u) << "the first status comes when the worker starts, before any solution";
-    EXPECT_EQ(seen.front().planner, "rrtstar");
+    ASSERT_GE(seen.size(), 3u);
+    EXPECT_EQ(seen[0].state, gitstar_dds_PLAN_STATE_QUEUED) << "admitted to the worker queue";
+    EXPECT_EQ(seen[0].updates, 0u);
+    EXPECT_EQ(seen[0].planner, "rrtstar");
+    EXPECT_EQ(seen[1].state, gitstar_dds_PLAN_STATE_RUNNING);
+    EXPECT_EQ(seen[1].updates, 0u) << "the worker's start comes before any solution";
+    EXPECT_EQ(seen[1].planner, "rrtstar");
     EXPECT_EQ(seen.back().state, gitstar_dds_PLAN_STATE_SUCCEEDED);
     EXPECT_EQ(seen.back().updates, streamed.back().sequence());
-    EXPECT_EQ(seen.size(), static_cast<std::size_t>(streamed.back().sequence()) + 1)
-        << "one per update, plus the start";
+    EXPECT_EQ(seen.size(), static_cast<std::size_t>(streamed.back().sequence()) + 2)
+        << "one per update, plus the queueing and the start";
+}
+
+namespace
+{
+    /** A plan streaming on a thread of its own, which the test cancels as a client would (TryCancel). */
+    class BackgroundPlan
+    {
+    public:
+        BackgroundPlan(const std::shared_ptr<grpc::Channel> &channel, const v1::PlanRequest &request,
+                       double deadlineSeconds)
+            : stub_(v1::PlanningService::NewStub(channel))
+        {
+            context_.set_deadline(std::chrono::system_clock::now() +
+                                  std::chrono::duration_cast<std::chrono::system_clock::duration>(
+                                      std::chrono::duration<double>(deadlineSeconds)));
+            thread_ = std::thread(
+                [this, request]
+                {
+                    auto reader = stub_->Plan(&context_, request);
+                    v1::PlanUpdate update;
+                    while (reader->Read(&update))
+                    {
+                        ++updates_;
+                    }
+                    status_ = reader->Finish();
+                });
+        }
+
+        ~BackgroundPlan()
+        {
+            context_.TryCancel();
+            if (thread_.joinable())
+            {
+                thread_.join();
+            }
+        }
+
+        BackgroundPlan(const BackgroundPlan &) = delete;
+        BackgroundPlan &operator=(const BackgroundPlan &) = delete;
+
+        int updates() const { return updates_.load(); }
+        void cancel() { context_.TryCancel(); }
+
+        /** Waits for the call to end and returns its gRPC status. */
+        grpc::Status finish()
+        {
+            thread_.join();
+            return status_;
+        }
+
+    private:
+        std::unique_ptr<v1::PlanningService::Stub> stub_;
+        grpc::ClientContext context_;
+        std::atomic<int> updates_{0};
+        grpc::Status status_;
+        std::thread thread_;
+    };
+
+    struct SeenStatus
+    {
+        int state;
+        std::string code;
+        std::uint32_t updates;
+        std::string planner;
+    };
+}  // namespace
+
+TEST(DdsServerMirror, QueuedPlansAreQueuedOnStatusAndOnesThatNeverRunEndCancelled)
+{
+    const int domain = testDomain(11);
+    ServerProcess server(serverArguments(domain));  // one worker
+    ASSERT_TRUE(server.started());
+    const std::string tag = std::to_string(getpid());
+
+    // The long plan occupies the only worker until the test cancels it.
+    v1::PlanRequest longRequest = problemRequest("dividing_walls", 4, 55.0, "rrtstar");
+    longRequest.set_request_id("dds-long-" + tag);
+    BackgroundPlan longPlan(server.client().channel(), longRequest, 300.0);
+    const auto runningUntil = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (longPlan.updates() == 0 && std::chrono::steady_clock::now() < runningUntil)
+    {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    ASSERT_GT(longPlan.updates(), 0) << "the long plan never started";
+
+    // Three plans wait behind it. The budget counts from receipt (the server allows 60 s at most), so the one
+    // that is to run gets plenty.
+    v1::PlanRequest runRequest = problemRequest("dividing_walls", 4, 55.0, "rrtconnect");
+    runRequest.set_request_id("dds-queued-run-" + tag);
+    v1::PlanRequest cancelRequest = problemRequest("dividing_walls", 4, 55.0, "rrtconnect");
+    cancelRequest.set_request_id("dds-queued-cancel-" + tag);
+    v1::PlanRequest expireRequest = problemRequest("dividing_walls", 4, 55.0, "rrtconnect");
+    expireRequest.set_request_id("dds-queued-expire-" + tag);
+    BackgroundPlan runPlan(server.client().channel(), runRequest, 300.0);
+    BackgroundPlan cancelPlan(server.client().channel(), cancelRequest, 300.0);
+    // Its client deadline passes while it waits: gRPC cancels the call, and the server withdraws the plan.
+    BackgroundPlan expirePlan(server.client().channel(), expireRequest, 15.0);
+
+    // A status reader that joins only now, in this process (the server is another): TRANSIENT_LOCAL hands it
+    // the latest state of each plan, so it needs no warm-up. A deep history keeps every later state.
+    setenv("CYCLONEDDS_URI", dds::loopbackConfig().c_str(), 1);
+    const dds::Participant participant(static_cast<std::uint32_t>(domain));
+    const dds::Topic topic(participant, gitstar_dds_PlanStatus_desc, "gitstar/plan_status");
+    dds::Qos qos = dds::qos::planStatusReader();
+    qos.keepLast(64);
+    const dds::Reader reader(participant, topic, qos);
+    std::map<std::string, std::vector<SeenStatus>> seen;
+    auto lastState = [&](const std::string &id) { return seen[id].empty() ? -1 : seen[id].back().state; };
+    dds::WaitSet waitSet(participant);
+    waitSet.attachDataAvailable(reader);
+    // Records every status taken (all plans' alike) until the plan id reaches state; whether it did in time.
+    auto takeUntilState = [&](const std::string &id, int state, double seconds)
+    {
+        const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+        while (lastState(id) != state && std::chrono::steady_clock::now() < until)
+        {
+            waitSet.wait(std::chrono::milliseconds(100));
+            const dds::LoanedSamples samples = reader.take();
+            for (std::size_t i = 0; i < samples.size(); ++i)
+            {
+                if (samples.info(i).valid_data)
+                {
+                    const auto &status = samples.sample<gitstar_dds_PlanStatus>(i);
+                    seen[status.request_id].push_back(
+                        {static_cast<int>(status.state), status.result_code, status.updates, status.planner});
+                }
+            }
+        }
+        return lastState(id) == state;
+    };
+
+    ASSERT_TRUE(takeUntilState(runRequest.request_id(), gitstar_dds_PLAN_STATE_QUEUED, 60.0))
+        << "the late joiner never saw the waiting plan as QUEUED";
+    ASSERT_TRUE(takeUntilState(cancelRequest.request_id(), gitstar_dds_PLAN_STATE_QUEUED, 60.0));
+    ASSERT_TRUE(takeUntilState(expireRequest.request_id(), gitstar_dds_PLAN_STATE_QUEUED, 10.0))
+        << "seen before its deadline passes";
+    ASSERT_TRUE(takeUntilState(longRequest.request_id(), gitstar_dds_PLAN_STATE_RUNNING, 60.0))
+        << "the long plan runs meanwhile";
+
+    // Cancelled while queued: it never runs, and the status says so.
+    cancelPlan.cancel();
+    EXPECT_EQ(cancelPlan.finish().error_code(), grpc::StatusCode::CANCELLED);
+    ASSERT_TRUE(takeUntilState(cancelRequest.request_id(), gitstar_dds_PLAN_STATE_CANCELLED, 60.0))
+        << "a plan cancelled in the queue must not stay QUEUED on plan_status";
+    // Expired while queued: the same.
+    EXPECT_EQ(expirePlan.finish().error_code(), grpc::StatusCode::DEADLINE_EXCEEDED);
+    ASSERT_TRUE(takeUntilState(expireRequest.request_id(), gitstar_dds_PLAN_STATE_CANCELLED, 60.0))
+        << "a plan whose deadline passed in the queue must not stay QUEUED on plan_status";
+    EXPECT_EQ(lastState(runRequest.request_id()), gitstar_dds_PLAN_STATE_QUEUED) << "still waiting";
+
+    // Free the worker: the waiting plan runs and succeeds.
+    longPlan.cancel();
+    ASSERT_TRUE(takeUntilState(runRequest.request_id(), gitstar_dds_PLAN_STATE_SUCCEEDED, 120.0));
+    EXPECT_TRUE(runPlan.finish().ok());
+    EXPECT_EQ(longPlan.finish().error_code(), grpc::StatusCode::CANCELLED);
+    EXPECT_TRUE(takeUntilState(longRequest.request_id(), gitstar_dds_PLAN_STATE_CANCELLED, 60.0));
+
+    // The waiting plan: QUEUED (what the late joiner got first), then RUNNING, then SUCCEEDED, never backwards.
+    const std::vector<SeenStatus> &run = seen[runRequest.request_id()];
+    ASSERT_GE(run.size(), 3u);
+    EXPECT_EQ(run.front().state, gitstar_dds_PLAN_STATE_QUEUED);
+    EXPECT_EQ(run.front().updates, 0u);
+    EXPECT_EQ(run.front().planner, "rrtconnect");
+    EXPECT_EQ(run[1].state, gitstar_dds_PLAN_STATE_RUNNING);
+    EXPECT_EQ(run[1].updates, 0u) << "RUNNING when the worker takes it, before any solution";
+    EXPECT_EQ(run.back().state, gitstar_dds_PLAN_STATE_SUCCEEDED);
+    EXPECT_EQ(run.back().code, "SUCCESS");
+    for (std::size_t i = 1; i < run.size(); ++i)
+    {
+        EXPECT_LE(run[i - 1].state, run[i].state) << "status " << i << " went back";
+    }
+    for (const std::string &id : {cancelRequest.request_id(), expireRequest.request_id()})
+    {
+        const std::vector<SeenStatus> &never = seen[id];
+        ASSERT_EQ(never.size(), 2u) << id << ": QUEUED then CANCELLED, nothing in between";
+        EXPECT_EQ(never[0].state, gitstar_dds_PLAN_STATE_QUEUED) << id;
+        EXPECT_EQ(never[1].state, gitstar_dds_PLAN_STATE_CANCELLED) << id;
+        EXPECT_EQ(never[1].code, "CANCELLED") << id;
+        EXPECT_EQ(never[1].updates, 0u) << id;
+        EXPECT_EQ(never[1].planner, "rrtconnect") << id;
+    }
 }
 
 TEST(DdsServerMirror, LateJoiningStatusReaderGetsTheLatestStatus)
