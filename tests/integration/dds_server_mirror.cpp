@@ -575,7 +575,7 @@ TEST(DdsServerMirror, ClientTrajectoryFlagsReachTheServer)
     }
 
     // Out of (0, 1]: refused by the client before anything is sent, naming the flag.
-    for (const std::string &bad : {" --velocity-scaling 1.5", " --acceleration-scaling 0", " --velocity-scaling -0.2"})
+    for (const std::string bad : {" --velocity-scaling 1.5", " --acceleration-scaling 0", " --velocity-scaling -0.2"})
     {
         const std::string refused = runCommand(cli + bad + " 2>&1; echo exit=$?");
         EXPECT_NE(refused.find("exit=2"), std::string::npos) << bad << ": " << refused;
