@@ -25,6 +25,7 @@
 #include "gitstar/planner/bench/Runner.h"
 #include "gitstar/planner/bench/Statistics.h"
 #include "gitstar/planner/problems/Problem.h"
+#include "gitstar/planner/robot/PackagePath.h"
 
 namespace
 {
@@ -90,6 +91,8 @@ namespace
         spec.dimension = arguments.dimension;
         spec.instance = static_cast<unsigned int>(arguments.instance);
         spec.resolution = arguments.resolution;
+        // Scene files with package:// URDF meshes find their packages like ROS tools do.
+        spec.packagePath = gitstar::robot::packagePathFromEnvironment();
         try
         {
             return gitstar::problems::makeProblem(spec);

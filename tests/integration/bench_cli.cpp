@@ -170,3 +170,62 @@ TEST_F(BenchCli, PlotWritesAPng)
     ASSERT_GT(bytes.size(), 8u);
     EXPECT_EQ(bytes.substr(1u, 3u), "PNG");
 }
+
+TEST_F(BenchCli, SceneMeshesFindTheirPackagesThroughTheEnvironment)
+{
+    // A scene whose URDF names its link mesh package://cube_pkg/...; the package lives in a workspace that only
+    // ROS_PACKAGE_PATH or GITSTAR_PACKAGE_PATH names.
+    const std::filesystem::path meshes = directory_ / "ws/src/cube_pkg/meshes";
+    std::filesystem::create_directories(meshes);
+    std::filesystem::create_directories(directory_ / "task");
+    {
+        std::ofstream stl(meshes / "cube.stl");
+        stl << "solid c\n";
+        const int triangles[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                                      {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+        for (const auto &t : triangles)
+        {
+            stl << "facet normal 0 0 0\nouter loop\n";
+            for (int k = 0; k < 3; ++k)
+            {
+                stl << "vertex " << ((t[k] & 1) ? 0.05 : -0.05) << " " << ((t[k] & 2) ? 0.05 : -0.05) << " "
+                    << ((t[k] & 4) ? 0.05 : -0.05) << "\n";
+            }
+            stl << "endloop\nendfacet\n";
+        }
+        stl << "endsolid c\n";
+    }
+    std::ofstream(directory_ / "task/robot.urdf")
+        << "<robot name=\"slider\"><link name=\"base\"/>"
+           "<joint name=\"slide\" type=\"prismatic\"><parent link=\"base\"/><child link=\"cube\"/>"
+           "<axis xyz=\"1 0 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>"
+           "<link name=\"cube\"><collision><geometry><mesh filename=\"package://cube_pkg/meshes/cube.stl\"/>"
+           "</geometry></collision></link></robot>\n";
+    const std::filesystem::path scene = directory_ / "task/scene.yaml";
+    std::ofstream(scene) << "robot: {type: chain, urdf: robot.urdf}\nstart: [-0.5]\ngoal: [0.5]\n";
+    const std::string arguments = "--problem " + scene.string() + " --planners rrtconnect --runs 1 --time 0.2";
+
+    const std::string gitstarPath = std::getenv("GITSTAR_PACKAGE_PATH") ? std::getenv("GITSTAR_PACKAGE_PATH") : "";
+    const std::string rosPath = std::getenv("ROS_PACKAGE_PATH") ? std::getenv("ROS_PACKAGE_PATH") : "";
+    ::unsetenv("GITSTAR_PACKAGE_PATH");
+    ::unsetenv("ROS_PACKAGE_PATH");
+    const Outcome missing = run(arguments);
+    ::setenv("ROS_PACKAGE_PATH", (directory_ / "ws/src").c_str(), 1);
+    const Outcome viaRos = run(arguments);
+    ::unsetenv("ROS_PACKAGE_PATH");
+    ::setenv("GITSTAR_PACKAGE_PATH", ("/nonexistent:" + (directory_ / "ws/src").string()).c_str(), 1);
+    const Outcome viaGitstar = run(arguments);
+    for (const auto &[name, value] :
+         {std::make_pair("GITSTAR_PACKAGE_PATH", gitstarPath), std::make_pair("ROS_PACKAGE_PATH", rosPath)})
+    {
+        value.empty() ? ::unsetenv(name) : ::setenv(name, value.c_str(), 1);
+    }
+
+    EXPECT_EQ(missing.exitCode, 2);
+    EXPECT_NE(missing.err.find("link 'cube': mesh 'package://cube_pkg/meshes/cube.stl': package 'cube_pkg' not found"),
+              std::string::npos)
+        << missing.err;
+    EXPECT_EQ(viaRos.exitCode, 0) << viaRos.err;
+    EXPECT_EQ(viaGitstar.exitCode, 0) << viaGitstar.err;
+    EXPECT_NE(viaGitstar.out.find("rrtconnect"), std::string::npos) << viaGitstar.out;
+}

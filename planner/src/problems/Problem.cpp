@@ -90,7 +90,7 @@ namespace gitstar
             if (namesScene(spec.name))
             {
                 // The robot's own model fixes the dimension and the collision resolution of a scene.
-                return scene::makeSceneProblem(spec.name);
+                return scene::makeSceneProblem(spec.name, spec.packagePath);
             }
             const std::vector<std::string> known = builtinProblemNames();
             bool isKnown = false;

@@ -7,6 +7,7 @@
 #include <functional>
 #include <stdexcept>
 
+#include "gitstar/planner/robot/PackagePath.h"
 #include "gitstar/planner/scene/MeshFiles.h"
 
 namespace gitstar
@@ -26,19 +27,25 @@ namespace gitstar
                 return transform;
             }
 
-            std::string resolveMeshPath(std::string name, const std::string &directory)
+            /** The file a URDF mesh name refers to: package:// URIs through the package search path, file://
+                URIs and absolute names as they are, other names relative to the mesh directory. */
+            std::string resolveMeshPath(std::string name, const ChainOptions &options)
             {
+                if (isPackageUri(name))
+                {
+                    return resolvePackageUri(name, options.packagePath);
+                }
                 const std::string fileScheme = "file://";
                 if (name.compare(0, fileScheme.size(), fileScheme) == 0)
                 {
                     name = name.substr(fileScheme.size());
                 }
                 const std::filesystem::path path(name);
-                return path.is_absolute() ? name : (std::filesystem::path(directory) / path).string();
+                return path.is_absolute() ? name : (std::filesystem::path(options.meshDirectory) / path).string();
             }
 
             scene::ShapeGeometry linkGeometry(const urdf::Collision &collision, const std::string &linkName,
-                                              const std::string &meshDirectory)
+                                              const ChainOptions &options)
             {
                 const urdf::Geometry *geometry = collision.geometry.get();
                 if (geometry == nullptr)
@@ -69,12 +76,17 @@ namespace gitstar
                         const auto &mesh = static_cast<const urdf::Mesh &>(*geometry);
                         try
                         {
-                            return scene::loadMeshFile(resolveMeshPath(mesh.filename, meshDirectory),
+                            return scene::loadMeshFile(resolveMeshPath(mesh.filename, options),
                                                        Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z));
+                        }
+                        catch (const std::invalid_argument &error)
+                        {
+                            throw std::invalid_argument("link '" + linkName + "': " + error.what());
                         }
                         catch (const std::runtime_error &error)
                         {
-                            throw std::invalid_argument("link '" + linkName + "': " + error.what());
+                            throw std::invalid_argument("link '" + linkName + "': mesh '" + mesh.filename +
+                                                        "': " + error.what());
                         }
                     }
                     default:
@@ -183,7 +195,7 @@ namespace gitstar
                     LinkShape shape;
                     shape.link = static_cast<std::size_t>(index);
                     shape.origin = toIsometry(collision->origin);
-                    scene::ShapeGeometry geometry = linkGeometry(*collision, link->name, options.meshDirectory);
+                    scene::ShapeGeometry geometry = linkGeometry(*collision, link->name, options);
                     if (!positiveSizes(geometry))
                     {
                         throw std::invalid_argument("link '" + link->name + "': collision sizes must be positive");

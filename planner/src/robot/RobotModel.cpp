@@ -12,7 +12,7 @@ namespace gitstar
     namespace robot
     {
         RobotModelPtr makeRobotModel(const scene::RobotSpec &spec, const scene::FclGeometryPtr &geometry,
-                                     const std::string &baseDirectory)
+                                     const std::string &baseDirectory, const std::vector<std::string> &packagePath)
         {
             if (spec.type == "chain")
             {
@@ -21,6 +21,8 @@ namespace gitstar
                 options.padding = spec.padding;
                 options.allowedCollisions = spec.allowedCollisions;
                 options.meshDirectory = baseDirectory;
+                options.packagePath = spec.packagePath;
+                options.packagePath.insert(options.packagePath.end(), packagePath.begin(), packagePath.end());
                 const bool builtin = spec.urdfSource == builtinArmName;
                 if (builtin)
                 {

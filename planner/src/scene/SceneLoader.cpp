@@ -483,8 +483,9 @@ namespace gitstar
                 }
                 if (spec.type == "chain")
                 {
-                    requireMap(node, where,
-                               {"type", "urdf", "base", "padding", "self_collision", "allowed_collisions"});
+                    requireMap(
+                        node, where,
+                        {"type", "urdf", "base", "padding", "self_collision", "allowed_collisions", "package_path"});
                     const std::string urdf =
                         node["urdf"] ? text(node["urdf"], where / "urdf") : std::string(robot::builtinArmName);
                     spec.urdfSource = urdf;
@@ -497,6 +498,24 @@ namespace gitstar
                         if (spec.padding < 0.0)
                         {
                             (where / "padding").fail("must not be negative");
+                        }
+                    }
+                    if (const YAML::Node directories = node["package_path"])
+                    {
+                        const Where dw = where / "package_path";
+                        if (!directories.IsSequence())
+                        {
+                            dw.fail("expected a list of directories, got " + describe(directories));
+                        }
+                        for (std::size_t i = 0; i < directories.size(); ++i)
+                        {
+                            const std::string directory = resolvePath(text(directories[i], dw[i]), base);
+                            std::error_code error;
+                            if (!std::filesystem::is_directory(directory, error))
+                            {
+                                dw[i].fail("directory '" + directory + "' not found");
+                            }
+                            spec.packagePath.push_back(directory);
                         }
                     }
                     if (node["self_collision"])

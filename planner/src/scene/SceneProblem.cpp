@@ -11,10 +11,11 @@ namespace gitstar
 {
     namespace scene
     {
-        SceneProblem::SceneProblem(SceneFile file, const std::string &baseDirectory)
+        SceneProblem::SceneProblem(SceneFile file, const std::string &baseDirectory,
+                                   const std::vector<std::string> &packagePath)
             : file_(std::move(file)),
               geometry_(FclGeometry::build(file_.scene)),
-              robot_(robot::makeRobotModel(file_.robot, geometry_, baseDirectory))
+              robot_(robot::makeRobotModel(file_.robot, geometry_, baseDirectory, packagePath))
         {
             for (const auto *values : {&file_.start, &file_.goal})
             {
@@ -61,7 +62,8 @@ namespace gitstar
             return setup;
         }
 
-        problems::ProblemPtr makeSceneProblem(const std::string &nameOrFile)
+        problems::ProblemPtr makeSceneProblem(const std::string &nameOrFile,
+                                              const std::vector<std::string> &packagePath)
         {
             const std::string yaml = builtinSceneYaml(nameOrFile);
             if (!yaml.empty())
@@ -86,7 +88,7 @@ namespace gitstar
             SceneFile file = loadSceneFile(nameOrFile);
             const auto slash = nameOrFile.find_last_of('/');
             const std::string base = slash == std::string::npos ? "." : nameOrFile.substr(0, slash);
-            return std::make_shared<const SceneProblem>(std::move(file), base);
+            return std::make_shared<const SceneProblem>(std::move(file), base, packagePath);
         }
     }  // namespace scene
 }  // namespace gitstar

@@ -20,12 +20,16 @@ namespace gitstar
         {
             /** Pose of the root link in the world. */
             Eigen::Isometry3d base{Eigen::Isometry3d::Identity()};
-            /** Metres added around every primitive collision shape (meshes are not padded). */
+            /** Metres added around every collision shape (scene::padded: exact for primitives, a vertex offset
+                for meshes). */
             double padding{0.0};
             /** Link-name pairs never checked against each other, on top of adjacent links. */
             std::vector<std::pair<std::string, std::string>> allowedCollisions;
             /** Directory that relative mesh file names are resolved against. */
             std::string meshDirectory{"."};
+            /** Directories searched in order for package://<package>/<path> mesh names (robot::resolvePackageUri):
+                each is a package itself or holds <package>/. Empty: package:// meshes are an error. */
+            std::vector<std::string> packagePath;
         };
 
         class KinematicChain;

@@ -39,9 +39,12 @@ namespace gitstar
 
         using RobotModelPtr = std::shared_ptr<const RobotModel>;
 
-        /** Builds the robot a scene file asks for, among the given scene geometry. Throws std::invalid_argument
-            when the robot description is invalid (bad URDF, unknown link in allowed_collisions, ...). */
+        /** Builds the robot a scene file asks for, among the given scene geometry. package:// meshes are looked
+            up in the spec's package_path, then in packagePath (what the tool took from its environment).
+            Throws std::invalid_argument when the robot description is invalid (bad URDF, unknown link in
+            allowed_collisions, a mesh that cannot be found, ...). */
         RobotModelPtr makeRobotModel(const scene::RobotSpec &spec, const scene::FclGeometryPtr &geometry,
-                                     const std::string &baseDirectory = ".");
+                                     const std::string &baseDirectory = ".",
+                                     const std::vector<std::string> &packagePath = {});
     }  // namespace robot
 }  // namespace gitstar

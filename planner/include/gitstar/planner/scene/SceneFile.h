@@ -23,8 +23,11 @@ namespace gitstar
             std::string urdfSource;
             /** Pose of the URDF root link in the world. */
             Pose base;
-            /** Metres added around every primitive link shape. */
+            /** Metres added around every link shape (scene::padded). */
             double padding{0.0};
+            /** The robot's package_path: directories searched first for package:// meshes, already resolved
+                against the scene file's directory. */
+            std::vector<std::string> packagePath;
             bool selfCollision{true};
             /** Link pairs whose collisions are ignored, on top of adjacent links. */
             std::vector<std::pair<std::string, std::string>> allowedCollisions;

@@ -19,8 +19,10 @@ namespace gitstar
         class SceneProblem : public problems::Problem
         {
         public:
-            /** Throws std::invalid_argument if the robot cannot be built or start/goal have the wrong size. */
-            SceneProblem(SceneFile file, const std::string &baseDirectory);
+            /** Throws std::invalid_argument if the robot cannot be built or start/goal have the wrong size.
+                packagePath is searched for package:// meshes after the file's own package_path. */
+            SceneProblem(SceneFile file, const std::string &baseDirectory,
+                         const std::vector<std::string> &packagePath = {});
 
             std::string name() const override;
             std::string label() const override;
@@ -39,7 +41,10 @@ namespace gitstar
         };
 
         /** A built-in scene by name (see builtinSceneNames()) or a scene file path (ending in .yaml or .yml).
-            Throws std::invalid_argument naming the problem, or SceneLoadError for a bad file. */
-        problems::ProblemPtr makeSceneProblem(const std::string &nameOrFile);
+            packagePath: directories searched for package:// URDF meshes after the file's own package_path
+            (tools pass robot::packagePathFromEnvironment()). Throws std::invalid_argument naming the problem,
+            or SceneLoadError for a bad file. */
+        problems::ProblemPtr makeSceneProblem(const std::string &nameOrFile,
+                                              const std::vector<std::string> &packagePath = {});
     }  // namespace scene
 }  // namespace gitstar
