@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "gitstar/planner/scene/PaddedMesh.h"
+#include "gitstar/planner/scene/PaddedOctree.h"
+
 namespace gitstar
 {
     namespace scene
@@ -69,7 +72,12 @@ namespace gitstar
                            [&](const Cone &cone) -> ShapeGeometry {
                                return Cone{cone.radius + 2.0 * padding, cone.length + 3.0 * padding};
                            },
-                           [&](const auto &other) -> ShapeGeometry { return other; }},
+                           [&](const Halfspace &halfspace) -> ShapeGeometry {
+                               return Halfspace{halfspace.normal, halfspace.offset + padding};
+                           },
+                           [&](const Mesh &mesh) -> ShapeGeometry { return paddedMesh(mesh, padding); },
+                           [&](const Octree &octree) -> ShapeGeometry { return paddedOctree(octree, padding); },
+                           [&](const Plane &plane) -> ShapeGeometry { return plane; }},
                 geometry);
         }
 

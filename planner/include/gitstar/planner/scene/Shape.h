@@ -95,8 +95,12 @@ namespace gitstar
         /** The type name used in scene files ("box", "mesh", ...). */
         std::string shapeTypeName(const ShapeGeometry &geometry);
 
-        /** Grows a shape by padding metres in every direction where that is exact (spheres, boxes, cylinders,
-            capsules, cones). Meshes, octrees, planes and half spaces are returned unchanged. */
+        /** Grows a shape by padding metres, so that it holds every point within padding of the original:
+            exactly for spheres, capsules and half spaces, by an enclosing shape of the same kind for boxes,
+            cylinders and cones, by a vertex offset for meshes (paddedMesh, which says what it guarantees) and
+            by a voxel dilation for octrees (paddedOctree). Thin planes are returned unchanged: a slab is not
+            one of our shapes. padding 0 returns the shape unchanged. Throws std::invalid_argument for a
+            negative padding of a mesh or octree, or an octree dilation that would be too large. */
         ShapeGeometry padded(const ShapeGeometry &geometry, double padding);
 
         /** Radius of a sphere about the shape frame's origin that contains the shape; infinite for planes and
