@@ -26,7 +26,7 @@ namespace gitstar
             /** Scene files: directories searched for package:// URDF meshes after the file's own package_path.
                 gitstar-bench fills it from GITSTAR_PACKAGE_PATH and ROS_PACKAGE_PATH; the server leaves it
                 empty, because it reads no files for clients. */
-            std::vector<std::string> packagePath;
+            std::vector<std::string> packagePath{};
         };
 
         /** A planning problem that can hand out any number of independent, ready-to-plan SimpleSetups. It is
