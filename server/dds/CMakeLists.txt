@@ -25,6 +25,7 @@ idlc_generate(TARGET gitstar_dds_types
 
 add_library(gitstar_dds STATIC
   src/CommandLine.cpp
+  src/DataAvailableListener.cpp
   src/DdsEcho.cpp
   src/DdsEchoUntilInterrupted.cpp
   src/DdsError.cpp

@@ -14,6 +14,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <utility>
@@ -23,6 +24,7 @@
 
 #include "LoadReport.h"
 #include "gitstar/client/Client.h"
+#include "gitstar/dds/DataAvailableListener.h"
 #include "gitstar/dds/LoopbackConfig.h"
 #include "gitstar/dds/Participant.h"
 #include "gitstar/dds/PlanUpdate.h"
@@ -39,33 +41,46 @@ namespace
     using gitstar::load::unixNanos;
     namespace dds = gitstar::dds;
 
-    /** A plan_updates subscriber on its own thread: remembers when each (request id, sequence) was taken. The
-        stamp is taken right after the wait set wakes, before any decoding of ours. */
+    /** A plan_updates subscriber: remembers when each (request id, sequence) was taken. The stamp is taken as
+        soon as the samples can be taken, before any decoding of ours: by a thread of ours right after its wait
+        set wakes, or (listener) on Cyclone's receive thread in on_data_available, which saves one thread
+        wake-up per sample. */
     class UpdateArrivals
     {
     public:
-        explicit UpdateArrivals(std::uint32_t domain, const std::string &topic)
+        UpdateArrivals(std::uint32_t domain, const std::string &topic, bool listener)
             : participant_(domain),
               topic_(participant_, gitstar_dds_PlanUpdate_desc, topic),
-              reader_(participant_, topic_, dds::qos::planUpdatesReader(1000)),
-              waitSet_(participant_)
+              listener_([this](dds_entity_t reader) { record(reader); })
         {
-            waitSet_.attachDataAvailable(reader_);
+            if (listener)
+            {
+                reader_.emplace(participant_, topic_, dds::qos::planUpdatesReader(1000), listener_);
+                return;
+            }
+            reader_.emplace(participant_, topic_, dds::qos::planUpdatesReader(1000));
+            waitSet_.emplace(participant_);
+            waitSet_->attachDataAvailable(*reader_);
             thread_ = std::thread([this] { loop(); });
         }
 
         ~UpdateArrivals()
         {
             stop_ = true;
-            waitSet_.trigger();
-            thread_.join();
+            if (thread_.joinable())
+            {
+                waitSet_->trigger();
+                thread_.join();
+            }
+            // Before the listener it calls: deleting the reader waits for a callback in progress.
+            reader_.reset();
         }
 
         /** Waits until a server's writer has matched this reader. */
         bool waitForWriter(double seconds) const
         {
             const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-            while (reader_.matchedWriters() <= 0)
+            while (reader_->matchedWriters() <= 0)
             {
                 if (std::chrono::steady_clock::now() >= until)
                 {
@@ -92,12 +107,21 @@ namespace
         {
             while (!stop_)
             {
-                waitSet_.wait(std::chrono::milliseconds(200));
+                waitSet_->wait(std::chrono::milliseconds(200));
+                record(reader_->handle());
+            }
+        }
+
+        /** Takes what the reader has and stamps it; on our thread or Cyclone's. */
+        void record(dds_entity_t reader) noexcept
+        {
+            try
+            {
                 const std::int64_t now = unixNanos();
-                const dds::LoanedSamples samples = reader_.take(256);
+                const dds::LoanedSamples samples = dds::LoanedSamples::take(reader, 256);
                 if (samples.size() == 0)
                 {
-                    continue;
+                    return;
                 }
                 std::lock_guard<std::mutex> lock(mutex_);
                 for (std::size_t i = 0; i < samples.size(); ++i)
@@ -110,15 +134,22 @@ namespace
                 }
                 arrived_.notify_all();
             }
+            catch (const std::exception &error)
+            {
+                // A sample that cannot be taken shows up as missing in the report.
+                std::cerr << "gitstar-load-dds: take failed: " << error.what() << "\n";
+            }
         }
 
         dds::Participant participant_;
         dds::Topic topic_;
-        dds::Reader reader_;
-        dds::WaitSet waitSet_;
         std::mutex mutex_;
         std::condition_variable arrived_;
         std::map<std::pair<std::string, std::uint64_t>, std::int64_t> received_;
+        // Declared before the reader that calls it, and after what it touches.
+        dds::DataAvailableListener listener_;
+        std::optional<dds::Reader> reader_;
+        std::optional<dds::WaitSet> waitSet_;
         std::atomic<bool> stop_{false};
         std::thread thread_;
     };
@@ -148,6 +179,8 @@ namespace
         unsigned int dimension{4};
         double budget{0.5};
         std::string planner{"rrtstar"};
+        /** Take samples in a DDS listener on Cyclone's receive thread instead of a wait-set thread of ours. */
+        bool listener{false};
     };
 
     int connectOrFail(gitstar::Client &client, const std::string &address)
@@ -167,7 +200,7 @@ namespace
         {
             return 1;
         }
-        UpdateArrivals arrivals(settings.domain, settings.topic);
+        UpdateArrivals arrivals(settings.domain, settings.topic, settings.listener);
         if (!arrivals.waitForWriter(60.0))
         {
             std::cerr << "no DDS writer on domain " << settings.domain << " (is the server running with --dds?)\n";
@@ -200,8 +233,11 @@ namespace
                 fromClientReceive.push_back(1e-9 * static_cast<double>(ddsReceived - clientReceived));
             }
         }
-        std::printf("%d plans of %s (dim %u), %s, %.2f s each; %zu updates never seen on DDS\n", settings.requests,
-                    settings.problem.c_str(), settings.dimension, settings.planner.c_str(), settings.budget, missing);
+        std::printf(
+            "%d plans of %s (dim %u), %s, %.2f s each, samples taken by a %s; %zu updates never seen on "
+            "DDS\n",
+            settings.requests, settings.problem.c_str(), settings.dimension, settings.planner.c_str(), settings.budget,
+            settings.listener ? "listener" : "wait set", missing);
         summarise("gRPC update stamped sent -> DDS sample taken", fromServerSend);
         summarise("gRPC update received -> DDS sample taken", fromClientReceive);
         return missing == 0 ? 0 : 2;
@@ -226,7 +262,7 @@ namespace
             return 1;
         }
         // A subscriber, so that the mirror does the full work of a reliable write to a live reader.
-        UpdateArrivals arrivals(settings.domain, settings.topic);
+        UpdateArrivals arrivals(settings.domain, settings.topic, settings.listener);
         if (!arrivals.waitForWriter(60.0))
         {
             std::cerr << "no DDS writer on domain " << settings.domain << "\n";
@@ -286,6 +322,9 @@ int main(int argc, char **argv)
     app.add_option("--domain", settings.domain, "DDS domain of that server")->capture_default_str();
     app.add_option("--topic", settings.topic, "its plan_updates topic")->capture_default_str();
     app.add_flag("--loopback", settings.loopback, "keep DDS on 127.0.0.1 (as the server's --dds-loopback)");
+    app.add_flag("--listener", settings.listener,
+                 "take samples in a DDS listener on Cyclone's receive thread (one wake-up less per sample) instead "
+                 "of a thread woken by a wait set");
     app.add_option("--requests", settings.requests, "plans (per mode for overhead)")->capture_default_str();
     app.add_option("--problem", settings.problem, "built-in problem")->capture_default_str();
     app.add_option("--dim", settings.dimension, "its dimension")->capture_default_str();

@@ -187,54 +187,111 @@ namespace
         {{2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61}, {15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0}}, {0.4, 0.3}};
 }  // namespace
 
+namespace
+{
+    /** The echo (waking through a wait set, or taking in a listener) gets every update in order, intact. */
+    void expectEveryUpdateInOrder(int salt, bool listener)
+    {
+        const MirrorOptions options = testOptions(salt);
+        DdsMirror mirror(options);
+        const std::string out = scratchFile(listener ? "updates_listener.jsonl" : "updates.jsonl");
+        const int improvements = 8;
+        std::vector<std::string> args = echoArgs(options, options.planUpdatesTopic, improvements + 1);
+        if (listener)
+        {
+            args.push_back("--listener");
+        }
+        ChildProcess echo(args, out);
+        ASSERT_TRUE(echo.started()) << echoBinary();
+        ASSERT_TRUE(mirror.waitForSubscribers(MirrorTopic::PlanUpdates, 1, std::chrono::seconds(60)));
+        ASSERT_TRUE(echo.waitUntilMatched(std::chrono::seconds(60)));
+
+        std::mt19937 rng(42);
+        std::vector<UpdateRecord> sent;
+        double cost = 100.0;
+        for (int i = 0; i <= improvements; ++i)
+        {
+            UpdateRecord update;
+            update.requestId = "req-" + std::to_string(getpid());
+            update.sequence = static_cast<std::uint32_t>(i + 1);
+            update.kind = i == improvements ? UpdateKind::Final : UpdateKind::Improved;
+            update.resultCode = "SUCCESS";
+            cost *= 0.9 - 0.01 * i;
+            update.cost = cost;
+            update.elapsedSeconds = 0.05 * (i + 1) + 1.0 / 3.0;
+            update.jointNames = kJoints;
+            update.waypoints = randomPath(10 + 10 * static_cast<std::size_t>(i), rng);
+            mirror.publish(update);
+            sent.push_back(std::move(update));
+        }
+        ASSERT_EQ(echo.wait(std::chrono::seconds(120)), 0) << "the subscriber did not get every update";
+        EXPECT_EQ(mirror.publishErrors(), 0u) << mirror.lastError();
+
+        const std::vector<nlohmann::json> received = readJsonLines(out);
+        ASSERT_EQ(received.size(), sent.size());
+        for (std::size_t i = 0; i < sent.size(); ++i)
+        {
+            const nlohmann::json &got = received[i];
+            const UpdateRecord &want = sent[i];
+            EXPECT_EQ(got.at("request_id"), want.requestId);
+            EXPECT_EQ(got.at("seq").get<std::uint32_t>(), want.sequence) << "updates must arrive in order";
+            EXPECT_EQ(got.at("kind"), toString(want.kind));
+            EXPECT_EQ(got.at("code"), want.resultCode);
+            EXPECT_EQ(got.at("cost").get<double>(), want.cost);
+            EXPECT_EQ(got.at("elapsed").get<double>(), want.elapsedSeconds);
+            EXPECT_EQ(got.at("joint_names").get<std::vector<std::string>>(), kJoints);
+            EXPECT_EQ(got.at("waypoints").get<std::vector<std::vector<double>>>(), want.waypoints);
+        }
+        EXPECT_EQ(received.back().at("kind"), "FINAL");
+        std::remove(out.c_str());
+    }
+}  // namespace
+
 TEST(DdsMirrorSubscriber, EveryUpdateArrivesInOrderWithTheSameCostsAndWaypoints)
 {
-    const MirrorOptions options = testOptions(1);
+    expectEveryUpdateInOrder(1, false);
+}
+
+TEST(DdsMirrorSubscriber, ListenerEchoGetsEveryUpdateInOrderToo)
+{
+    expectEveryUpdateInOrder(6, true);
+}
+
+TEST(DdsMirrorSubscriber, ListenerEchoStillTimesOutAndStopsAtItsCount)
+{
+    const MirrorOptions options = testOptions(7);
+    const std::string out = scratchFile("listener_timeout.jsonl");
+    // Nobody publishes: the echo's own thread still watches the clock while the listener waits.
+    std::vector<std::string> args = echoArgs(options, options.planStatusTopic, 1);
+    args.back() = "1";  // --timeout 1
+    args.push_back("--listener");
+    ChildProcess idle(args, out);
+    ASSERT_TRUE(idle.started());
+    EXPECT_EQ(idle.wait(std::chrono::seconds(60)), 2) << "timed out without a sample";
+
+    // A late joiner with --count 2 on the TRANSIENT_LOCAL status topic: both plans' latest status arrive from
+    // the writer's history, taken in the listener, and the echo exits 0 with exactly two lines.
     DdsMirror mirror(options);
-    const std::string out = scratchFile("updates.jsonl");
-    const int improvements = 8;
-    ChildProcess echo(echoArgs(options, options.planUpdatesTopic, improvements + 1), out);
-    ASSERT_TRUE(echo.started()) << echoBinary();
-    ASSERT_TRUE(mirror.waitForSubscribers(MirrorTopic::PlanUpdates, 1, std::chrono::seconds(60)));
-    ASSERT_TRUE(echo.waitUntilMatched(std::chrono::seconds(60)));
-
-    std::mt19937 rng(42);
-    std::vector<UpdateRecord> sent;
-    double cost = 100.0;
-    for (int i = 0; i <= improvements; ++i)
+    for (const char *id : {"listener-a", "listener-b"})
     {
-        UpdateRecord update;
-        update.requestId = "req-" + std::to_string(getpid());
-        update.sequence = static_cast<std::uint32_t>(i + 1);
-        update.kind = i == improvements ? UpdateKind::Final : UpdateKind::Improved;
-        update.resultCode = "SUCCESS";
-        cost *= 0.9 - 0.01 * i;
-        update.cost = cost;
-        update.elapsedSeconds = 0.05 * (i + 1) + 1.0 / 3.0;
-        update.jointNames = kJoints;
-        update.waypoints = randomPath(10 + 10 * static_cast<std::size_t>(i), rng);
-        mirror.publish(update);
-        sent.push_back(std::move(update));
+        StatusRecord status;
+        status.requestId = id;
+        status.state = PlanState::Queued;
+        status.planner = "rrtconnect";
+        ASSERT_EQ(mirror.publishStatus(status), 0u) << mirror.lastError();
     }
-    ASSERT_EQ(echo.wait(std::chrono::seconds(120)), 0) << "the subscriber did not get every update";
-    EXPECT_EQ(mirror.publishErrors(), 0u) << mirror.lastError();
-
+    args = echoArgs(options, options.planStatusTopic, 2);
+    args.push_back("--listener");
+    ChildProcess late(args, out);
+    ASSERT_TRUE(late.started());
+    ASSERT_EQ(late.wait(std::chrono::seconds(120)), 0);
     const std::vector<nlohmann::json> received = readJsonLines(out);
-    ASSERT_EQ(received.size(), sent.size());
-    for (std::size_t i = 0; i < sent.size(); ++i)
+    ASSERT_EQ(received.size(), 2u);
+    for (const nlohmann::json &status : received)
     {
-        const nlohmann::json &got = received[i];
-        const UpdateRecord &want = sent[i];
-        EXPECT_EQ(got.at("request_id"), want.requestId);
-        EXPECT_EQ(got.at("seq").get<std::uint32_t>(), want.sequence) << "updates must arrive in order";
-        EXPECT_EQ(got.at("kind"), toString(want.kind));
-        EXPECT_EQ(got.at("code"), want.resultCode);
-        EXPECT_EQ(got.at("cost").get<double>(), want.cost);
-        EXPECT_EQ(got.at("elapsed").get<double>(), want.elapsedSeconds);
-        EXPECT_EQ(got.at("joint_names").get<std::vector<std::string>>(), kJoints);
-        EXPECT_EQ(got.at("waypoints").get<std::vector<std::vector<double>>>(), want.waypoints);
+        EXPECT_EQ(status.at("state"), "QUEUED");
+        EXPECT_EQ(status.at("planner"), "rrtconnect");
     }
-    EXPECT_EQ(received.back().at("kind"), "FINAL");
     std::remove(out.c_str());
 }
 

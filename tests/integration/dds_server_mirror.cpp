@@ -750,7 +750,7 @@ TEST(DdsServerMirror, StatusShowsAPlanRunningBeforeItsFirstSolution)
     const dds::Participant participant(static_cast<std::uint32_t>(domain));
     const dds::Topic topic(participant, gitstar_dds_PlanStatus_desc, "gitstar/plan_status");
     dds::Qos qos = dds::qos::planStatusReader();
-    qos.keepLast(64);
+    qos.keepLast(1000);  // every update of a 2 s RRT* plan, taken only after it ended
     const dds::Reader reader(participant, topic, qos);
     const auto matchUntil = std::chrono::steady_clock::now() + std::chrono::seconds(90);
     while (reader.matchedWriters() <= 0 && std::chrono::steady_clock::now() < matchUntil)
@@ -769,7 +769,7 @@ TEST(DdsServerMirror, StatusShowsAPlanRunningBeforeItsFirstSolution)
                                                          });
                                                  }));
 
-    v1::PlanRequest request = problemRequest("dividing_walls", 4, 0.5, "rrtstar");
+    v1::PlanRequest request = problemRequest("dividing_walls", 4, 2.0, "rrtstar");
     request.set_request_id("dds-running-" + std::to_string(getpid()));
     std::vector<v1::PlanUpdate> streamed;
     ASSERT_TRUE(server.client().plan(request, streamed).ok());
@@ -1019,6 +1019,27 @@ TEST(DdsServerMirror, LateJoiningStatusReaderGetsTheLatestStatus)
     EXPECT_EQ(status.at("updates").get<std::uint64_t>(), final.sequence());
     EXPECT_EQ(status.at("planner"), final.planner_id());
     EXPECT_EQ(echo.process().wait(30.0), 0);
+}
+
+TEST(DdsServerMirror, LoadToolTakesEveryUpdateThroughAWaitSetOrAListener)
+{
+    const int domain = testDomain(13);
+    ServerProcess server(serverArguments(domain));
+    ASSERT_TRUE(server.started());
+    // A functional check of both ways of taking samples, not a measurement: two short plans each, and every
+    // update of the gRPC stream must be found on DDS (the tool exits 2 when one is missing).
+    for (const std::string mode : {"", " --listener"})
+    {
+        const std::string output =
+            runCommand(std::string(GITSTAR_BINARY_DIR) + "/bin/gitstar-load-dds --server " + server.address() +
+                       " --loopback --domain " + std::to_string(domain) + " --requests 2 --time 0.2 --planner rrtstar" +
+                       mode + " latency 2>&1; echo exit=$?");
+        EXPECT_NE(output.find("exit=0"), std::string::npos) << mode << ": " << output;
+        EXPECT_NE(output.find(mode.empty() ? "taken by a wait set; 0 updates never seen"
+                                           : "taken by a listener; 0 updates never seen"),
+                  std::string::npos)
+            << output;
+    }
 }
 
 TEST(DdsServerMirror, PlanningWithoutAnyReaderIsUnaffected)

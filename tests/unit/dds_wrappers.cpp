@@ -5,9 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <condition_variable>
 #include <cstdlib>
+#include <mutex>
 #include <string>
+#include <thread>
+#include <vector>
 
+#include "gitstar/dds/DataAvailableListener.h"
 #include "gitstar/dds/DdsError.h"
 #include "gitstar/dds/LoopbackConfig.h"
 #include "gitstar/dds/Participant.h"
@@ -119,6 +124,51 @@ TEST(DdsWrappers, WriterAndReaderExchangeASampleInProcess)
     EXPECT_EQ(samples.sample<gitstar_dds_PlanStatus>(0).updates, 3u);
     EXPECT_EQ(samples.sample<gitstar_dds_PlanStatus>(0).state, gitstar_dds_PLAN_STATE_RUNNING);
     EXPECT_GE(reader.matchedWriters(), 1);
+}
+
+TEST(DdsWrappers, ListenerTakesEverySampleWithoutAWaitSet)
+{
+    const Participant participant(testDomain());
+    const Topic topic(participant, gitstar_dds_PlanStatus_desc, "test/wrappers_listener_" + std::to_string(getpid()));
+    const Writer writer(participant, topic, qos::planStatusWriter(std::chrono::milliseconds(100)));
+
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::vector<std::string> taken;
+    const DataAvailableListener listener(
+        [&](dds_entity_t handle)
+        {
+            const LoanedSamples samples = LoanedSamples::take(handle);
+            std::lock_guard<std::mutex> lock(mutex);
+            for (std::size_t i = 0; i < samples.size(); ++i)
+            {
+                if (samples.info(i).valid_data)
+                {
+                    taken.emplace_back(samples.sample<gitstar_dds_PlanStatus>(i).request_id);
+                }
+            }
+            changed.notify_all();
+        });
+    const Reader reader(participant, topic, qos::planStatusReader(), listener);
+    ASSERT_TRUE(writer.waitForReaders(1, std::chrono::seconds(20)));
+
+    std::string empty;
+    const std::vector<std::string> ids{"listener-1", "listener-2", "listener-3"};
+    for (const std::string &id : ids)
+    {
+        std::string key = id;
+        gitstar_dds_PlanStatus sample{};
+        sample.request_id = key.data();
+        sample.result_code = empty.data();
+        sample.planner = empty.data();
+        ASSERT_EQ(writer.write(&sample), DDS_RETCODE_OK);
+    }
+    std::unique_lock<std::mutex> lock(mutex);
+    ASSERT_TRUE(changed.wait_for(lock, std::chrono::seconds(20), [&] { return taken.size() >= ids.size(); }))
+        << "the listener took " << taken.size() << " samples";
+    EXPECT_EQ(taken, ids) << "in write order, with nothing taken twice";
+    // Which thread: in one process Cyclone delivers on the writer's thread (here the test's); a remote writer's
+    // samples are delivered on Cyclone's receive thread (the dds-echo --listener integration test).
 }
 
 TEST(DdsWrappers, MovedFromEntitiesOwnNothing)

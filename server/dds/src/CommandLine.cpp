@@ -70,6 +70,9 @@ namespace gitstar
                     "text or json (one object per line)")
                 ->check(CLI::IsMember({"text", "json"}));
             command.add_flag("--brief", options.brief, "text format: leave out waypoints and points");
+            command.add_flag("--listener", options.listener,
+                             "take samples on Cyclone's receive thread (DDS listener) instead of waking a thread "
+                             "through a wait set: one wake-up less per sample");
         }
     }  // namespace dds
 }  // namespace gitstar

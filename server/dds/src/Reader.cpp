@@ -35,15 +35,27 @@ namespace gitstar
         {
         }
 
-        LoanedSamples Reader::take(std::size_t maxSamples) const
+        Reader::Reader(const Participant &participant, const Topic &topic, const Qos &qos,
+                       const DataAvailableListener &listener)
+            : Entity(throwIfError(dds_create_reader(participant.handle(), topic.handle(), qos.get(), listener.get()),
+                                  "create reader on '" + topic.name() + "'"))
         {
-            LoanedSamples loaned(handle(), maxSamples);
+        }
+
+        LoanedSamples LoanedSamples::take(dds_entity_t reader, std::size_t maxSamples)
+        {
+            LoanedSamples loaned(reader, maxSamples);
             // Null pointers ask Cyclone to loan its own buffers.
-            const dds_return_t n = dds_take(handle(), loaned.samples_.data(), loaned.infos_.data(), maxSamples,
+            const dds_return_t n = dds_take(reader, loaned.samples_.data(), loaned.infos_.data(), maxSamples,
                                             static_cast<uint32_t>(maxSamples));
             throwIfError(n, "take");
             loaned.count_ = static_cast<std::size_t>(n);
             return loaned;
+        }
+
+        LoanedSamples Reader::take(std::size_t maxSamples) const
+        {
+            return LoanedSamples::take(handle(), maxSamples);
         }
 
         std::int32_t Reader::matchedWriters() const noexcept

@@ -25,6 +25,10 @@ namespace gitstar
             bool json{false};
             /** Print only the numbers and names, not the waypoints or trajectory points (text format only). */
             bool brief{false};
+            /** Take and print each sample on Cyclone's receive thread from a DDS listener (on_data_available)
+                instead of waking the echo's own thread through a wait set: one thread wake-up less per sample,
+                so received_ns is stamped sooner. */
+            bool listener{false};
             /** When set, checked about every 100 ms; true stops the echo (e.g. set from a SIGINT handler). */
             const std::atomic<bool> *stop{nullptr};
         };

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "gitstar/dds/DataAvailableListener.h"
 #include "gitstar/dds/Entity.h"
 #include "gitstar/dds/Participant.h"
 #include "gitstar/dds/Qos.h"
@@ -36,9 +37,11 @@ namespace gitstar
 
             const dds_sample_info_t &info(std::size_t i) const { return infos_[i]; }
 
-        private:
-            friend class Reader;
+            /** Takes up to maxSamples samples from the reader with this handle without waiting; for listeners,
+                which get a handle. Throws DdsError when Cyclone fails. */
+            static LoanedSamples take(dds_entity_t reader, std::size_t maxSamples = 64);
 
+        private:
             dds_entity_t reader_;
             std::vector<void *> samples_;
             std::vector<dds_sample_info_t> infos_;
@@ -51,6 +54,11 @@ namespace gitstar
         public:
             /** Throws DdsError. */
             Reader(const Participant &participant, const Topic &topic, const Qos &qos);
+
+            /** A reader whose new data calls listener on Cyclone's receive thread. listener must outlive it.
+                Throws DdsError. */
+            Reader(const Participant &participant, const Topic &topic, const Qos &qos,
+                   const DataAvailableListener &listener);
 
             /** Takes up to maxSamples samples without waiting. Throws DdsError when Cyclone fails. */
             LoanedSamples take(std::size_t maxSamples = 64) const;
