@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -87,4 +88,20 @@ TEST(HeuristicLoader, ShippedFilesMatchTheBuiltins)
         const std::string path = std::string(GITSTAR_SOURCE_DIR) + "/planner/heuristics/" + name + ".heuristic";
         EXPECT_EQ(loadHeuristic(path), builtinHeuristic(name)) << path;
     }
+}
+
+TEST(HeuristicLoader, EveryShippedHeuristicFileLoads)
+{
+    // Trained winners are committed as files next to the built-ins; a file GIT* cannot load is a broken release.
+    std::size_t files = 0u;
+    for (const auto &entry :
+         std::filesystem::directory_iterator(std::string(GITSTAR_SOURCE_DIR) + "/planner/heuristics"))
+    {
+        if (entry.path().extension() == ".heuristic")
+        {
+            ++files;
+            EXPECT_NO_THROW(loadHeuristic(entry.path().string())) << entry.path();
+        }
+    }
+    EXPECT_GE(files, builtinHeuristicNames().size() + 1u);
 }
