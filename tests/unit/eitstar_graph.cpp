@@ -1,5 +1,6 @@
-// The random geometric graph: neighbourhoods stay the exact k nearest through batches and pruning, edge memory
-// is symmetric, and blacklisted edges leave the neighbourhoods.
+// The random geometric graph: neighbourhoods stay the exact k nearest through batches and pruning (also while k
+// grows past the k they were computed for), edge memory is symmetric, and blacklisted edges leave the
+// neighbourhoods.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -151,4 +152,27 @@ TEST(EitstarGraph, StartsAndGoalsAreNeighboursWhenAsked)
     const auto &neighbours = fixture.graph->neighbours(start);
     EXPECT_TRUE(std::any_of(neighbours.begin(), neighbours.end(), [goal](const Neighbour &n) { return n.id == goal; }));
     EXPECT_EQ(neighbours.size(), fixture.graph->numNeighbours());  // k - 1 nearest plus the goal
+}
+
+TEST(EitstarGraph, NeighbourhoodsStayExactWhileKGrows)
+{
+    ompl::RNG::setSeed(6);
+    GraphFixture fixture(7u);
+    fixture.addBatch(100u, std::numeric_limits<double>::infinity());
+    fixture.expectExactNeighbourhoods();
+    const unsigned int firstK = fixture.graph->numNeighbours();
+    // Small batches let k grow one at a time within the slack a neighbourhood is kept with, so that
+    // neighbourhoods are extended incrementally across changes of k; a large one then exceeds the slack.
+    for (int batch = 0; batch < 20; ++batch)
+    {
+        fixture.addBatch(100u, std::numeric_limits<double>::infinity());
+        for (StateId id = 0; id < fixture.graph->idBound(); id += 1u + static_cast<StateId>(batch % 3))
+        {
+            fixture.graph->neighbours(id);
+        }
+    }
+    fixture.expectExactNeighbourhoods();
+    fixture.addBatch(1500u, std::numeric_limits<double>::infinity());
+    EXPECT_GE(fixture.graph->numNeighbours(), firstK + 5u);
+    fixture.expectExactNeighbourhoods();
 }

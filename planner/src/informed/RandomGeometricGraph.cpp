@@ -19,9 +19,11 @@ namespace gitstar
         {
             /** The reference implementation gives the informed sampler this many tries per draw. */
             constexpr unsigned int kSamplerMaxCalls = 100u;
-            /** Above this many states added since a neighbourhood was computed, a fresh query beats merging. */
-            constexpr std::size_t kMaxIncrementalCandidates = 1500u;
-            /** How many recently added states to remember for incremental updates. */
+            /** What a fresh nearest-neighbour query is assumed to cost, in distances, before one was measured. */
+            constexpr double kInitialQueryCost = 1500.0;
+            /** Weight of the newest query in the running mean of the query cost. */
+            constexpr double kQueryCostSmoothing = 1.0 / 32.0;
+            /** How many recently added states to remember for incremental updates, at least. */
             constexpr std::size_t kRecentlyAddedCapacity = 8192u;
             /** Samples are drawn in short runs between polls of the termination condition. */
             constexpr unsigned int kTerminationPollInterval = 8u;
@@ -43,8 +45,12 @@ namespace gitstar
             {
                 realVectorDimension_ = space.getDimension();
             }
-            nn_->setDistanceFunction([this](const StateId &a, const StateId &b)
-                                     { return distance(states_[a].raw, states_[b].raw); });
+            nn_->setDistanceFunction(
+                [this](const StateId &a, const StateId &b)
+                {
+                    ++numTreeDistances_;
+                    return distance(a, b);
+                });
         }
 
         unsigned int RandomGeometricGraph::segmentCount(const ompl::base::State *a, const ompl::base::State *b) const
@@ -52,6 +58,24 @@ namespace gitstar
             const unsigned int count = motionResolution_ != nullptr ? motionResolution_->segmentCount(a, b)
                                                                     : si_->getStateSpace()->validSegmentCount(a, b);
             return std::max(1u, count);
+        }
+
+        double RandomGeometricGraph::distance(StateId a, StateId b) const
+        {
+            if (realVectorDimension_ == 0u)
+            {
+                return si_->distance(states_[a].raw, states_[b].raw);
+            }
+            // RealVectorStateSpace::distance's arithmetic, in its order, on the packed copy of the values.
+            const double *x = &coordinates_[static_cast<std::size_t>(a) * realVectorDimension_];
+            const double *y = &coordinates_[static_cast<std::size_t>(b) * realVectorDimension_];
+            double sum = 0.0;
+            for (unsigned int d = 0u; d < realVectorDimension_; ++d)
+            {
+                const double difference = x[d] - y[d];
+                sum += difference * difference;
+            }
+            return std::sqrt(sum);
         }
 
         double RandomGeometricGraph::distance(const ompl::base::State *a, const ompl::base::State *b) const
@@ -101,11 +125,14 @@ namespace gitstar
             }
             pending_.clear();
             states_.clear();
+            coordinates_.clear();
             freeIds_.clear();
             starts_.clear();
             goals_.clear();
             numAlive_ = 0u;
             k_ = 0u;
+            storedK_ = 0u;
+            meanQueryCost_ = kInitialQueryCost;
             radius_ = 0.0;
             ++tag_;
             recentlyAdded_.clear();
@@ -154,6 +181,16 @@ namespace gitstar
             {
                 id = freeIds_.back();
                 freeIds_.pop_back();
+            }
+            if (realVectorDimension_ != 0u)
+            {
+                const std::size_t offset = static_cast<std::size_t>(id) * realVectorDimension_;
+                if (coordinates_.size() < offset + realVectorDimension_)
+                {
+                    coordinates_.resize(offset + realVectorDimension_);
+                }
+                const double *values = raw->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+                std::copy(values, values + realVectorDimension_, coordinates_.begin() + static_cast<long>(offset));
             }
             State &state = states_[id];
             state.raw = raw;
@@ -391,7 +428,8 @@ namespace gitstar
         void RandomGeometricGraph::beginEpochWithAdditions()
         {
             ++tag_;
-            if (recentlyAdded_.size() > kRecentlyAddedCapacity)
+            // Remember as many additions as a fresh query may be worth merging (see updateNearest).
+            if (recentlyAdded_.size() > std::max(kRecentlyAddedCapacity, 2u * numAlive_))
             {
                 const std::size_t drop = recentlyAdded_.size() / 2u;
                 oldestIncrementalTag_ = recentlyAdded_[drop].first;
@@ -426,7 +464,16 @@ namespace gitstar
             if (useKNearest_)
             {
                 const double e = std::exp(1.0);
-                k_ = static_cast<unsigned int>(std::ceil(radiusFactor_ * (e + e / n) * std::log(q)));
+                const auto kFor = [&](double numStates)
+                { return static_cast<unsigned int>(std::ceil(radiusFactor_ * (e + e / n) * std::log(numStates))); };
+                k_ = kFor(q);
+                // k grows by one every time the graph grows by a factor of about 1.4 (in 7-D), and a neighbourhood
+                // kept for a smaller k cannot be extended incrementally. Keeping the neighbourhoods for the k of
+                // twice as many states lets them be extended until the graph has doubled.
+                if (storedK_ < k_ || storedK_ > kFor(4.0 * q))
+                {
+                    storedK_ = kFor(2.0 * q);
+                }
             }
             else
             {
@@ -450,8 +497,12 @@ namespace gitstar
             ++numNearestNeighbourCalls_;
             updateNearest(id);
             state.neighbours.clear();
-            for (const Neighbour &neighbour : state.nearest)
+            // The kept neighbourhood may be longer than k - 1 (see updateConnectionParameters); use its head.
+            const std::size_t count = useKNearest_ ? std::min<std::size_t>(state.nearest.size(), k_ > 0u ? k_ - 1u : 0u)
+                                                   : state.nearest.size();
+            for (std::size_t i = 0u; i < count; ++i)
             {
+                const Neighbour &neighbour = state.nearest[i];
                 if (state.isGoal && states_[neighbour.id].isGoal)
                 {
                     continue;
@@ -485,7 +536,7 @@ namespace gitstar
             State &state = states_[id];
             const std::uint64_t since = state.neighbourTag;
             // r-disc radii change every batch, and a changed k changes every neighbourhood: query afresh.
-            bool incremental = useKNearest_ && state.nearestK == k_ && since != 0u && since >= oldestIncrementalTag_;
+            bool incremental = useKNearest_ && state.nearestK >= k_ && since != 0u && since >= oldestIncrementalTag_;
             if (incremental && since < lastRemovalTag_)
             {
                 // States were removed since: the old neighbourhood is still exact only if all its members remain.
@@ -502,13 +553,16 @@ namespace gitstar
             const auto first = std::upper_bound(recentlyAdded_.begin(), recentlyAdded_.end(), since,
                                                 [](std::uint64_t tag, const std::pair<std::uint64_t, StateId> &entry)
                                                 { return tag < entry.first; });
-            if (!incremental || static_cast<std::size_t>(recentlyAdded_.end() - first) > kMaxIncrementalCandidates)
+            // Merging costs one distance per added state, a fresh query what GNAT needs: a few hundred distances
+            // in low dimensions, but in 7-D most of the graph (the k-nearest ball is a large part of the space), so
+            // that a fixed limit made arm searches re-query nearly every neighbourhood every few batches.
+            if (!incremental || static_cast<double>(recentlyAdded_.end() - first) > meanQueryCost_)
             {
                 queryNearest(id);
                 return;
             }
-            // The k nearest of (old set - removed non-members + added) are the k nearest of (old k nearest + added).
-            const std::size_t capacity = k_ > 0u ? k_ - 1u : 0u;
+            // The m nearest of (old set - removed non-members + added) are the m nearest of (old m nearest + added).
+            const std::size_t capacity = state.nearestK > 0u ? state.nearestK - 1u : 0u;
             for (auto it = first; it != recentlyAdded_.end(); ++it)
             {
                 const StateId other = it->second;
@@ -516,7 +570,7 @@ namespace gitstar
                 {
                     continue;
                 }
-                const double separation = distance(state.raw, states_[other].raw);
+                const double separation = distance(id, other);
                 if (state.nearest.size() >= capacity && !(separation < state.nearest.back().distance))
                 {
                     continue;
@@ -538,7 +592,10 @@ namespace gitstar
             if (useKNearest_)
             {
                 // GNAT counts the query state itself among the k, as the reference implementation relies on.
-                nn_->nearestK(id, k_, nnScratch_);
+                const std::uint64_t before = numTreeDistances_;
+                nn_->nearestK(id, storedK_, nnScratch_);
+                meanQueryCost_ +=
+                    kQueryCostSmoothing * (static_cast<double>(numTreeDistances_ - before) - meanQueryCost_);
             }
             else
             {
@@ -549,14 +606,14 @@ namespace gitstar
             {
                 if (other != id)
                 {
-                    state.nearest.push_back(makeNeighbour(id, other, distance(state.raw, states_[other].raw)));
+                    state.nearest.push_back(makeNeighbour(id, other, distance(id, other)));
                 }
             }
-            if (useKNearest_ && state.nearest.size() >= k_ && k_ > 0u)
+            if (useKNearest_ && state.nearest.size() >= storedK_ && storedK_ > 0u)
             {
-                state.nearest.resize(k_ - 1u);
+                state.nearest.resize(storedK_ - 1u);
             }
-            state.nearestK = k_;
+            state.nearestK = useKNearest_ ? storedK_ : 0u;
         }
 
         Neighbour RandomGeometricGraph::makeNeighbour(StateId from, StateId to, double distance) const
@@ -568,9 +625,7 @@ namespace gitstar
 
         Neighbour RandomGeometricGraph::makeNeighbour(StateId from, StateId to) const
         {
-            const ompl::base::State *a = states_[from].raw;
-            const ompl::base::State *b = states_[to].raw;
-            return makeNeighbour(from, to, distance(a, b));
+            return makeNeighbour(from, to, distance(from, to));
         }
 
         const EdgeRecord *RandomGeometricGraph::findEdge(StateId a, StateId b) const

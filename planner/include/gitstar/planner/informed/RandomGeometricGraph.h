@@ -143,6 +143,10 @@ namespace gitstar
             /** The space's distance. Nearest-neighbour queries are most of the calls, so in OMPL's own
                 RealVectorStateSpace it is computed here, with the space's arithmetic, without two virtual calls. */
             double distance(const ompl::base::State *a, const ompl::base::State *b) const;
+            /** The same distance between two graph states. In a RealVectorStateSpace it reads their values from
+                coordinates_, so that a nearest-neighbour query touches one packed row per state instead of a State
+                and a separately allocated OMPL state (cache misses made the distance a quarter of arm planning). */
+            double distance(StateId a, StateId b) const;
             /** Full-resolution segment count of the motion a -> b: the motion validator's when it states one
                 (MotionResolution), else the state space's, as OMPL's DiscreteMotionValidator counts. */
             unsigned int segmentCount(const ompl::base::State *a, const ompl::base::State *b) const;
@@ -164,6 +168,8 @@ namespace gitstar
             std::unique_ptr<ompl::NearestNeighborsGNATNoThreadSafety<StateId>> nn_;
 
             std::vector<State> states_;
+            /** With realVectorDimension_ != 0: the values of state id at [id * dimension, (id + 1) * dimension). */
+            std::vector<double> coordinates_;
             std::vector<StateId> freeIds_;
             std::vector<ompl::base::State *> freeRaw_;
             std::vector<StateId> starts_;
@@ -176,6 +182,8 @@ namespace gitstar
             bool useKNearest_{true};
             bool connectStartsToGoals_{true};
             unsigned int k_{0u};
+            /** The k neighbourhoods are computed and kept for: at least k_, so they stay extendable as k grows. */
+            unsigned int storedK_{0u};
             double radius_{0.0};
             std::uint64_t tag_{1u};
             double minPossibleCost_{kInfiniteCost};
@@ -186,6 +194,11 @@ namespace gitstar
             std::uint64_t lastRemovalTag_{0u};
             /** Neighbourhoods older than this epoch cannot be updated incrementally (recentlyAdded_ was trimmed). */
             std::uint64_t oldestIncrementalTag_{0u};
+
+            /** Distances computed by the nearest-neighbour structure, and their running mean per k-nearest query:
+                the price of a fresh query that an incremental update has to beat. */
+            std::uint64_t numTreeDistances_{0u};
+            double meanQueryCost_{1500.0};
 
             std::uint64_t numSampled_{0u};
             std::uint64_t numNearestNeighbourCalls_{0u};

@@ -50,8 +50,9 @@ namespace gitstar
             /** Cached RGG neighbours, valid while neighbourTag equals the graph's epoch. */
             std::uint64_t neighbourTag{0u};
             std::vector<Neighbour> neighbours;
-            /** The unfiltered k nearest states, sorted by distance, and the k they were computed for: the basis for
-                updating the neighbourhood incrementally when a batch only adds states. */
+            /** The unfiltered nearestK - 1 nearest other states, sorted by distance, and that nearestK (which may
+                exceed the graph's current k): the basis for updating the neighbourhood incrementally when a batch
+                only adds states. */
             std::vector<Neighbour> nearest;
             unsigned int nearestK{0u};
 
