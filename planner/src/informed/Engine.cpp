@@ -194,7 +194,17 @@ namespace gitstar
         void Engine::improveApproximation()
         {
             updateStartsAndGoals(*ptc_, false);
-            const bool complete = graph_->sampleBatch(parameters_.batchSize, bestCost_, parameters_.usePruning, *ptc_);
+            // The reverse search ran out of edges without a solution: the sparse graph does not connect the goals
+            // to the forward tree, and proving that took a search over every state the goals reach. The batch
+            // then grows with the graph, so that such proofs are repeated after each quarter more states rather
+            // than after every fixed batch (which, in 7-D clutter, made that search the bulk of the work).
+            // Its inputs do not change while a batch is drawn (unless a goal arrives), so an interrupted batch
+            // resumes with the same size.
+            const bool provedDisconnected = bestGoal_ == kNoState && reverseQueue_.empty();
+            const std::size_t batchSize = provedDisconnected
+                                              ? std::max<std::size_t>(parameters_.batchSize, graph_->numStates() / 4u)
+                                              : parameters_.batchSize;
+            const bool complete = graph_->sampleBatch(batchSize, bestCost_, parameters_.usePruning, *ptc_);
             statistics_.sampledStateChecks.set(graph_->numSampledStates());
             if (!complete)
             {

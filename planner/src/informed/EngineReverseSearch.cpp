@@ -22,9 +22,14 @@ namespace gitstar
             {
                 return false;
             }
+            // The reverse search only orders forward-queue edges, and nothing refills an empty forward queue before
+            // the next batch, which starts the reverse search over. The reference EIT* searches on to exhaustion
+            // here; when the starts cannot reach the graph yet (a start in an enclosure, all its edges invalid),
+            // that repeats a search over the whole graph every batch for nothing, and batches get slower and
+            // slower (kitchen: 88 batches in 10 s, 9e3 states, no solution).
             if (forwardQueue_.empty())
             {
-                return true;
+                return false;
             }
             const State &frontTarget =
                 graph_->state(forwardQueue_.element(forwardQueue_.front(inflation_)).edge.target);
