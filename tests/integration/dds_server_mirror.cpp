@@ -43,6 +43,17 @@ namespace
         return (static_cast<int>(getpid()) * 7 + salt) % 200 + 10;
     }
 
+    /** Waits (up to 90 s, for a loaded machine) until the reader has matched a writer; whether it did. */
+    bool waitForMatchedWriter(const dds::Reader &reader)
+    {
+        const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(90);
+        while (reader.matchedWriters() <= 0 && std::chrono::steady_clock::now() < until)
+        {
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+        return reader.matchedWriters() > 0;
+    }
+
     std::vector<std::string> serverArguments(int domain)
     {
         return {"--dds",          "--dds-loopback", "--dds-domain", std::to_string(domain),
@@ -389,12 +400,7 @@ TEST(DdsServerMirror, ImprovementsGetTrajectoriesOnlyWhenTheRequestAsks)
     dds::Qos qos = dds::qos::rosTrajectoryReader();
     qos.keepLast(32);
     const dds::Reader reader(participant, topic, qos);
-    const auto matchUntil = std::chrono::steady_clock::now() + std::chrono::seconds(90);
-    while (reader.matchedWriters() <= 0 && std::chrono::steady_clock::now() < matchUntil)
-    {
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    ASSERT_GT(reader.matchedWriters(), 0);
+    ASSERT_TRUE(waitForMatchedWriter(reader)) << "the server's writer never matched this reader";
     ASSERT_NO_FATAL_FAILURE(warmUpUntilDelivered(server, armRequest(""),
                                                  [&](const std::string &)
                                                  {
@@ -535,12 +541,7 @@ TEST(DdsServerMirror, ClientTrajectoryFlagsReachTheServer)
     dds::Qos qos = dds::qos::rosTrajectoryReader();
     qos.keepLast(32);  // every improvement's trajectory, not only the latest
     const dds::Reader reader(participant, topic, qos);
-    const auto matchUntil = std::chrono::steady_clock::now() + std::chrono::seconds(90);
-    while (reader.matchedWriters() <= 0 && std::chrono::steady_clock::now() < matchUntil)
-    {
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    ASSERT_GT(reader.matchedWriters(), 0);
+    ASSERT_TRUE(waitForMatchedWriter(reader)) << "the server's writer never matched this reader";
     ASSERT_NO_FATAL_FAILURE(warmUpUntilDelivered(server, armRequest(""),
                                                  [&](const std::string &)
                                                  { return !takeTrajectories(participant, reader, 1, 10.0).empty(); }));
@@ -752,12 +753,7 @@ TEST(DdsServerMirror, StatusShowsAPlanRunningBeforeItsFirstSolution)
     dds::Qos qos = dds::qos::planStatusReader();
     qos.keepLast(1000);  // every update of a 2 s RRT* plan, taken only after it ended
     const dds::Reader reader(participant, topic, qos);
-    const auto matchUntil = std::chrono::steady_clock::now() + std::chrono::seconds(90);
-    while (reader.matchedWriters() <= 0 && std::chrono::steady_clock::now() < matchUntil)
-    {
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    ASSERT_GT(reader.matchedWriters(), 0);
+    ASSERT_TRUE(waitForMatchedWriter(reader)) << "the server's writer never matched this reader";
     ASSERT_NO_FATAL_FAILURE(warmUpUntilDelivered(server, problemRequest("dividing_walls", 4, 0.2, "rrtconnect"),
                                                  [&](const std::string &id)
                                                  {
