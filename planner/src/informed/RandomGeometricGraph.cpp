@@ -78,24 +78,6 @@ namespace gitstar
             return std::sqrt(sum);
         }
 
-        double RandomGeometricGraph::distance(const ompl::base::State *a, const ompl::base::State *b) const
-        {
-            if (realVectorDimension_ == 0u)
-            {
-                return si_->distance(a, b);
-            }
-            // RealVectorStateSpace::distance's arithmetic, in its order, so results are bit-for-bit the same.
-            const double *x = a->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-            const double *y = b->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-            double sum = 0.0;
-            for (unsigned int d = 0u; d < realVectorDimension_; ++d)
-            {
-                const double difference = x[d] - y[d];
-                sum += difference * difference;
-            }
-            return std::sqrt(sum);
-        }
-
         RandomGeometricGraph::~RandomGeometricGraph()
         {
             clear();

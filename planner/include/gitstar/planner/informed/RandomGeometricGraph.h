@@ -140,12 +140,11 @@ namespace gitstar
             void updateNearest(StateId id);
             void queryNearest(StateId id);
             Neighbour makeNeighbour(StateId from, StateId to, double distance) const;
-            /** The space's distance. Nearest-neighbour queries are most of the calls, so in OMPL's own
-                RealVectorStateSpace it is computed here, with the space's arithmetic, without two virtual calls. */
-            double distance(const ompl::base::State *a, const ompl::base::State *b) const;
-            /** The same distance between two graph states. In a RealVectorStateSpace it reads their values from
-                coordinates_, so that a nearest-neighbour query touches one packed row per state instead of a State
-                and a separately allocated OMPL state (cache misses made the distance a quarter of arm planning). */
+            /** The space's distance between two graph states. Nearest-neighbour queries are most of the calls, so
+                in OMPL's own RealVectorStateSpace it is computed here, with the space's arithmetic (bit for bit its
+                result), without two virtual calls, and reading the values from coordinates_, so that a
+               nearest-neighbour query touches one packed row per state instead of a State and a separately allocated
+               OMPL state (cache misses made the distance a quarter of arm planning). */
             double distance(StateId a, StateId b) const;
             /** Full-resolution segment count of the motion a -> b: the motion validator's when it states one
                 (MotionResolution), else the state space's, as OMPL's DiscreteMotionValidator counts. */
