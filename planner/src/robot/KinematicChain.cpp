@@ -29,11 +29,18 @@ namespace gitstar
 
             /** The file a URDF mesh name refers to: package:// URIs through the package search path, file://
                 URIs and absolute names as they are, other names relative to the mesh directory. */
-            std::string resolveMeshPath(std::string name, const ChainOptions &options)
+            std::string resolveMeshPath(std::string name, const ChainOptions &options, PackageResolver &packages)
             {
                 if (isPackageUri(name))
                 {
-                    return resolvePackageUri(name, options.packagePath);
+                    try
+                    {
+                        return packages.resolve(name);
+                    }
+                    catch (const std::invalid_argument &error)
+                    {
+                        throw std::invalid_argument(std::string("mesh ") + error.what());
+                    }
                 }
                 const std::string fileScheme = "file://";
                 if (name.compare(0, fileScheme.size(), fileScheme) == 0)
@@ -45,7 +52,7 @@ namespace gitstar
             }
 
             scene::ShapeGeometry linkGeometry(const urdf::Collision &collision, const std::string &linkName,
-                                              const ChainOptions &options)
+                                              const ChainOptions &options, PackageResolver &packages)
             {
                 const urdf::Geometry *geometry = collision.geometry.get();
                 if (geometry == nullptr)
@@ -76,7 +83,7 @@ namespace gitstar
                         const auto &mesh = static_cast<const urdf::Mesh &>(*geometry);
                         try
                         {
-                            return scene::loadMeshFile(resolveMeshPath(mesh.filename, options),
+                            return scene::loadMeshFile(resolveMeshPath(mesh.filename, options, packages),
                                                        Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z));
                         }
                         catch (const std::invalid_argument &error)
@@ -128,6 +135,8 @@ namespace gitstar
                 throw std::invalid_argument("chain: padding must be a non-negative number");
             }
             std::shared_ptr<KinematicChain> chain(new KinematicChain());
+            // One resolver for all links, so a workspace is walked once however many meshes name its packages.
+            PackageResolver packages(options.packagePath);
 
             // Depth-first from the root keeps every parent before its children.
             std::function<void(const urdf::LinkConstSharedPtr &, int)> visit =
@@ -195,7 +204,7 @@ namespace gitstar
                     LinkShape shape;
                     shape.link = static_cast<std::size_t>(index);
                     shape.origin = toIsometry(collision->origin);
-                    scene::ShapeGeometry geometry = linkGeometry(*collision, link->name, options);
+                    scene::ShapeGeometry geometry = linkGeometry(*collision, link->name, options, packages);
                     if (!positiveSizes(geometry))
                     {
                         throw std::invalid_argument("link '" + link->name + "': collision sizes must be positive");

@@ -1,10 +1,14 @@
 #include "gitstar/planner/robot/PackagePath.h"
 
+#include <algorithm>
 #include <cstdlib>
+#include <deque>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace gitstar
 {
@@ -78,13 +82,9 @@ namespace gitstar
                 return normal.filename().string();
             }
 
-            /** The root of the package inside one search-path entry, or an empty path. */
-            std::filesystem::path packageRoot(const std::filesystem::path &entry, const std::string &package)
+            /** The package root by the two direct rules: the entry is the package, or holds <package>/. */
+            std::filesystem::path directPackageRoot(const std::filesystem::path &entry, const std::string &package)
             {
-                if (!isDirectory(entry))
-                {
-                    return {};
-                }
                 std::error_code error;
                 const std::filesystem::path manifest = entry / "package.xml";
                 if (std::filesystem::exists(manifest, error))
@@ -102,13 +102,49 @@ namespace gitstar
                 return isDirectory(child) ? child : std::filesystem::path();
             }
 
-            std::string listed(const std::vector<std::string> &directories)
+            bool hasManifest(const std::filesystem::path &directory)
             {
-                if (directories.empty())
+                std::error_code error;
+                return std::filesystem::exists(directory / "package.xml", error);
+            }
+
+            /** catkin, colcon and ament skip directories marked like this; users mark build trees with them. */
+            bool markedIgnored(const std::filesystem::path &directory)
+            {
+                std::error_code error;
+                for (const char *marker : {"CATKIN_IGNORE", "COLCON_IGNORE", "AMENT_IGNORE"})
                 {
-                    return "the package search path is empty";
+                    if (std::filesystem::exists(directory / marker, error))
+                    {
+                        return true;
+                    }
                 }
-                std::string text = "searched ";
+                return false;
+            }
+
+            /** The visible subdirectories of a directory (symbolic links to directories included), sorted by
+                name so that the walk and its answer do not depend on the file system's listing order. */
+            std::vector<std::filesystem::path> visibleSubdirectories(const std::filesystem::path &directory)
+            {
+                std::vector<std::filesystem::path> children;
+                std::error_code error;
+                std::filesystem::directory_iterator it(directory, error);
+                for (; !error && it != std::filesystem::directory_iterator(); it.increment(error))
+                {
+                    const std::string name = it->path().filename().string();
+                    std::error_code typeError;
+                    if (!name.empty() && name[0] != '.' && it->is_directory(typeError))
+                    {
+                        children.push_back(it->path());
+                    }
+                }
+                std::sort(children.begin(), children.end());
+                return children;
+            }
+
+            std::string quotedList(const std::vector<std::string> &directories)
+            {
+                std::string text;
                 for (std::size_t i = 0; i < directories.size(); ++i)
                 {
                     text += (i == 0 ? "'" : ", '") + directories[i] + "'";
@@ -122,11 +158,82 @@ namespace gitstar
             return name.compare(0, kPackageScheme.size(), kPackageScheme) == 0;
         }
 
-        std::string resolvePackageUri(const std::string &uri, const std::vector<std::string> &searchPath)
+        PackageResolver::PackageResolver(std::vector<std::string> searchPath, std::string whereToSetThePath,
+                                         PackageSearchLimits limits)
+            : searchPath_(std::move(searchPath)), whereToSetThePath_(std::move(whereToSetThePath)), limits_(limits)
+        {
+        }
+
+        const PackageResolver::Walk &PackageResolver::walk(const std::string &entry)
+        {
+            // Keyed by the real directory, so "ws", "ws/" and "./ws" share one walk.
+            const std::filesystem::path start(entry);
+            std::error_code error;
+            const std::filesystem::path real = std::filesystem::canonical(start, error);
+            const std::string key = error ? entry : real.string();
+            const auto known = walks_.find(key);
+            if (known != walks_.end())
+            {
+                return known->second;
+            }
+            Walk &result = walks_[key];
+            if (limits_.maxDepth == 0 || hasManifest(start))
+            {
+                return result;
+            }
+            std::set<std::filesystem::path> entered{error ? start : real};
+            std::deque<std::pair<std::filesystem::path, std::size_t>> pending{{start, 0}};
+            std::size_t visited = 0;
+            while (!pending.empty())
+            {
+                const auto [directory, depth] = pending.front();
+                pending.pop_front();
+                for (const std::filesystem::path &child : visibleSubdirectories(directory))
+                {
+                    if (visited == limits_.maxDirectories)
+                    {
+                        result.directoryBoundReached = true;
+                        return result;
+                    }
+                    ++visited;
+                    std::error_code childError;
+                    const std::filesystem::path childReal = std::filesystem::canonical(child, childError);
+                    if (childError || !entered.insert(childReal).second)
+                    {
+                        continue;
+                    }
+                    if (hasManifest(child))
+                    {
+                        // emplace keeps the first, i.e. the shallowest, package of a name.
+                        const std::string name = manifestName(child / "package.xml");
+                        if (!name.empty())
+                        {
+                            result.packages.emplace(name, child);
+                        }
+                        continue;
+                    }
+                    if (markedIgnored(child))
+                    {
+                        continue;
+                    }
+                    if (depth + 1 < limits_.maxDepth)
+                    {
+                        pending.emplace_back(child, depth + 1);
+                    }
+                    else
+                    {
+                        result.depthBoundReached = true;
+                    }
+                }
+            }
+            return result;
+        }
+
+        std::string PackageResolver::resolve(const std::string &uri)
         {
             if (!isPackageUri(uri))
             {
-                throw std::invalid_argument("mesh '" + uri + "': not a package:// URI");
+                throw std::invalid_argument("'" + uri + "': not a package:// URI");
             }
             const std::string rest = uri.substr(kPackageScheme.size());
             const auto slash = rest.find('/');
@@ -134,29 +241,61 @@ namespace gitstar
             const std::string inside = slash == std::string::npos ? "" : rest.substr(slash + 1);
             if (package.empty() || package == "." || package == ".." || inside.empty())
             {
-                throw std::invalid_argument("mesh '" + uri + "': expected package://<package>/<path>");
+                throw std::invalid_argument("'" + uri + "': expected package://<package>/<path>");
             }
             const std::filesystem::path relative = std::filesystem::path(inside).lexically_normal();
             if (relative.is_absolute() || relative.has_root_name() || relative.empty() || *relative.begin() == "..")
             {
-                throw std::invalid_argument("mesh '" + uri + "': the path must stay inside package '" + package + "'");
+                throw std::invalid_argument("'" + uri + "': the path must stay inside package '" + package + "'");
             }
-            for (const std::string &entry : searchPath)
+            std::string bounds;
+            for (const std::string &entry : searchPath_)
             {
-                if (entry.empty())
+                if (entry.empty() || !isDirectory(entry))
                 {
                     continue;
                 }
-                const std::filesystem::path root = packageRoot(entry, package);
+                std::filesystem::path root = directPackageRoot(entry, package);
+                if (root.empty())
+                {
+                    const Walk &below = walk(entry);
+                    const auto found = below.packages.find(package);
+                    if (found != below.packages.end())
+                    {
+                        root = found->second;
+                    }
+                    if (below.directoryBoundReached)
+                    {
+                        bounds += "; below '" + entry + "' the search stopped after " +
+                                  std::to_string(limits_.maxDirectories) + " directories";
+                    }
+                    if (below.depthBoundReached)
+                    {
+                        bounds += "; below '" + entry + "' directories deeper than " +
+                                  std::to_string(limits_.maxDepth) + " levels were not searched";
+                    }
+                }
                 if (!root.empty())
                 {
                     return (root / relative).string();
                 }
             }
-            throw std::invalid_argument("mesh '" + uri + "': package '" + package + "' not found (" +
-                                        listed(searchPath) +
-                                        "; set package_path in the scene file's robot, GITSTAR_PACKAGE_PATH or "
-                                        "ROS_PACKAGE_PATH)");
+            const std::string searched =
+                searchPath_.empty() ? "the package search path is empty" : "searched " + quotedList(searchPath_);
+            throw std::invalid_argument("'" + uri + "': package '" + package + "' not found (" + searched + bounds +
+                                        "; " + whereToSetThePath_ + ")");
+        }
+
+        std::string resolvePackageUri(const std::string &uri, const std::vector<std::string> &searchPath)
+        {
+            try
+            {
+                return PackageResolver(searchPath).resolve(uri);
+            }
+            catch (const std::invalid_argument &error)
+            {
+                throw std::invalid_argument(std::string("mesh ") + error.what());
+            }
         }
 
         std::vector<std::string> splitPackagePath(const std::string &colonSeparated)

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "gitstar/planner/robot/BuiltinArm.h"
+#include "gitstar/planner/robot/PackagePath.h"
 #include "gitstar/planner/scene/MeshFiles.h"
 
 namespace gitstar
@@ -225,6 +227,87 @@ namespace gitstar
                 return p.is_absolute() ? path : (std::filesystem::path(base) / p).string();
             }
 
+            /** Turns the file names of one scene file into paths: relative names against the file's directory,
+                file:// URIs and absolute names as they are, package:// URIs through the package search path.
+                That path is the file's own package_path lists in the order they were added (top level, then
+                the robot's), then the tool's; see docs/scenes.md. */
+            class FileNames
+            {
+            public:
+                FileNames(std::string base, std::vector<std::string> toolPackagePath)
+                    : base_(std::move(base)), toolPackagePath_(std::move(toolPackagePath))
+                {
+                }
+
+                const std::string &base() const { return base_; }
+
+                void addPackageDirectories(const std::vector<std::string> &directories)
+                {
+                    filePackagePath_.insert(filePackagePath_.end(), directories.begin(), directories.end());
+                    packages_.reset();
+                }
+
+                /** kind names the file in messages: "mesh", "octree", "URDF". */
+                std::string path(const std::string &name, const std::string &kind, const Where &where)
+                {
+                    if (robot::isPackageUri(name))
+                    {
+                        try
+                        {
+                            return resolver().resolve(name);
+                        }
+                        catch (const std::invalid_argument &error)
+                        {
+                            where.fail(kind + " " + error.what());
+                        }
+                    }
+                    const std::string fileScheme = "file://";
+                    const bool fileUri = name.compare(0, fileScheme.size(), fileScheme) == 0;
+                    return resolvePath(fileUri ? name.substr(fileScheme.size()) : name, base_);
+                }
+
+            private:
+                robot::PackageResolver &resolver()
+                {
+                    if (!packages_)
+                    {
+                        std::vector<std::string> searchPath = filePackagePath_;
+                        searchPath.insert(searchPath.end(), toolPackagePath_.begin(), toolPackagePath_.end());
+                        packages_.emplace(std::move(searchPath),
+                                          "set package_path in the scene file, "
+                                          "GITSTAR_PACKAGE_PATH or ROS_PACKAGE_PATH");
+                    }
+                    return *packages_;
+                }
+
+                std::string base_;
+                std::vector<std::string> filePackagePath_;
+                std::vector<std::string> toolPackagePath_;
+                /** Made at the first package:// name, so packages are walked only for files that use them. */
+                std::optional<robot::PackageResolver> packages_;
+            };
+
+            /** A package_path list: directories that must exist, relative ones against the file's directory. */
+            std::vector<std::string> directories(const YAML::Node &node, const Where &where, const std::string &base)
+            {
+                if (!node.IsSequence())
+                {
+                    where.fail("expected a list of directories, got " + describe(node));
+                }
+                std::vector<std::string> result;
+                for (std::size_t i = 0; i < node.size(); ++i)
+                {
+                    const std::string directory = resolvePath(text(node[i], where[i]), base);
+                    std::error_code error;
+                    if (!std::filesystem::is_directory(directory, error))
+                    {
+                        where[i].fail("directory '" + directory + "' not found");
+                    }
+                    result.push_back(directory);
+                }
+                return result;
+            }
+
             std::vector<Eigen::Vector3d> points(const YAML::Node &node, const Where &where)
             {
                 if (!node.IsSequence() || node.size() == 0)
@@ -267,7 +350,7 @@ namespace gitstar
                 return mesh;
             }
 
-            Shape shape(const YAML::Node &node, const Where &where, const std::string &base)
+            Shape shape(const YAML::Node &node, const Where &where, FileNames &files)
             {
                 if (!node.IsMap())
                 {
@@ -342,8 +425,8 @@ namespace gitstar
                             node["scale"] ? positive3(node["scale"], where / "scale") : Eigen::Vector3d::Ones();
                         try
                         {
-                            result.geometry =
-                                loadMeshFile(resolvePath(text(node["file"], where / "file"), base), scale);
+                            result.geometry = loadMeshFile(
+                                files.path(text(node["file"], where / "file"), "mesh", where / "file"), scale);
                         }
                         catch (const std::runtime_error &error)
                         {
@@ -374,7 +457,8 @@ namespace gitstar
                         }
                         try
                         {
-                            result.geometry = loadOctreeFile(resolvePath(text(node["file"], where / "file"), base));
+                            result.geometry = loadOctreeFile(
+                                files.path(text(node["file"], where / "file"), "octree", where / "file"));
                         }
                         catch (const std::runtime_error &error)
                         {
@@ -414,7 +498,7 @@ namespace gitstar
                 return result;
             }
 
-            std::vector<Shape> shapes(const YAML::Node &node, const Where &where, const std::string &base)
+            std::vector<Shape> shapes(const YAML::Node &node, const Where &where, FileNames &files)
             {
                 if (!node || !node.IsSequence() || node.size() == 0)
                 {
@@ -423,12 +507,12 @@ namespace gitstar
                 std::vector<Shape> result;
                 for (std::size_t i = 0; i < node.size(); ++i)
                 {
-                    result.push_back(shape(node[i], where[i], base));
+                    result.push_back(shape(node[i], where[i], files));
                 }
                 return result;
             }
 
-            SceneObject object(const YAML::Node &node, const Where &where, const std::string &base)
+            SceneObject object(const YAML::Node &node, const Where &where, FileNames &files)
             {
                 if (!node.IsMap())
                 {
@@ -443,7 +527,7 @@ namespace gitstar
                 const Where inside{result.name, ""};
                 requireMap(node, inside, {"name", "pose", "shapes"});
                 result.pose = pose(node["pose"], inside / "pose");
-                result.shapes = shapes(node["shapes"], inside / "shapes", base);
+                result.shapes = shapes(node["shapes"], inside / "shapes", files);
                 return result;
             }
 
@@ -470,7 +554,7 @@ namespace gitstar
                 return content.str();
             }
 
-            RobotSpec robot(const YAML::Node &node, const Where &where, const std::string &base)
+            RobotSpec robot(const YAML::Node &node, const Where &where, FileNames &files)
             {
                 RobotSpec spec;
                 if (!node.IsMap())
@@ -486,11 +570,18 @@ namespace gitstar
                     requireMap(
                         node, where,
                         {"type", "urdf", "base", "padding", "self_collision", "allowed_collisions", "package_path"});
+                    // Before the URDF, which may itself be a package:// name.
+                    if (const YAML::Node list = node["package_path"])
+                    {
+                        spec.packagePath = directories(list, where / "package_path", files.base());
+                        files.addPackageDirectories(spec.packagePath);
+                    }
                     const std::string urdf =
                         node["urdf"] ? text(node["urdf"], where / "urdf") : std::string(robot::builtinArmName);
                     spec.urdfSource = urdf;
-                    spec.urdfXml = urdf == robot::builtinArmName ? robot::builtinArmUrdf()
-                                                                 : readFile(resolvePath(urdf, base), where / "urdf");
+                    spec.urdfXml = urdf == robot::builtinArmName
+                                       ? robot::builtinArmUrdf()
+                                       : readFile(files.path(urdf, "URDF", where / "urdf"), where / "urdf");
                     spec.base = pose(node["base"], where / "base");
                     if (node["padding"])
                     {
@@ -498,24 +589,6 @@ namespace gitstar
                         if (spec.padding < 0.0)
                         {
                             (where / "padding").fail("must not be negative");
-                        }
-                    }
-                    if (const YAML::Node directories = node["package_path"])
-                    {
-                        const Where dw = where / "package_path";
-                        if (!directories.IsSequence())
-                        {
-                            dw.fail("expected a list of directories, got " + describe(directories));
-                        }
-                        for (std::size_t i = 0; i < directories.size(); ++i)
-                        {
-                            const std::string directory = resolvePath(text(directories[i], dw[i]), base);
-                            std::error_code error;
-                            if (!std::filesystem::is_directory(directory, error))
-                            {
-                                dw[i].fail("directory '" + directory + "' not found");
-                            }
-                            spec.packagePath.push_back(directory);
                         }
                     }
                     if (node["self_collision"])
@@ -551,7 +624,7 @@ namespace gitstar
                     {
                         (where / "space").fail("expected se2 or se3, got '" + spec.space + "'");
                     }
-                    spec.shapes = shapes(node["shapes"], where / "shapes", base);
+                    spec.shapes = shapes(node["shapes"], where / "shapes", files);
                     if (!node["lower"] || !node["upper"])
                     {
                         (where / (node["lower"] ? "upper" : "lower")).fail("missing");
@@ -648,12 +721,17 @@ namespace gitstar
                 }
             }
 
-            SceneFile parseDocument(const YAML::Node &root, const std::string &base)
+            SceneFile parseDocument(const YAML::Node &root, FileNames &files)
             {
                 const Where top;
                 requireMap(root, Where{"", "(top level)"},
-                           {"name", "budget", "resolution", "robot", "start", "goal", "objects"});
+                           {"name", "budget", "resolution", "package_path", "robot", "start", "goal", "objects"});
                 SceneFile file;
+                // First: the robot's and the objects' file names may be package:// names.
+                if (const YAML::Node list = root["package_path"])
+                {
+                    files.addPackageDirectories(directories(list, top / "package_path", files.base()));
+                }
                 if (root["name"])
                 {
                     file.name = text(root["name"], top / "name");
@@ -666,7 +744,7 @@ namespace gitstar
                 {
                     file.resolution = positive(root["resolution"], top / "resolution");
                 }
-                file.robot = root["robot"] ? robot(root["robot"], top / "robot", base) : RobotSpec{};
+                file.robot = root["robot"] ? robot(root["robot"], top / "robot", files) : RobotSpec{};
                 if (file.robot.urdfXml.empty() && file.robot.type == "chain")
                 {
                     file.robot.urdfSource = robot::builtinArmName;
@@ -695,7 +773,7 @@ namespace gitstar
                     }
                     for (std::size_t i = 0; i < list.size(); ++i)
                     {
-                        objects.push_back(object(list[i], (top / "objects")[i], base));
+                        objects.push_back(object(list[i], (top / "objects")[i], files));
                     }
                 }
                 try
@@ -710,13 +788,15 @@ namespace gitstar
             }
         }  // namespace
 
-        SceneFile parseSceneYaml(const std::string &text, const std::string &baseDirectory)
+        SceneFile parseSceneYaml(const std::string &text, const std::string &baseDirectory,
+                                 const std::vector<std::string> &packagePath)
         {
             checkNesting(text);
             try
             {
                 const YAML::Node root = YAML::Load(text);
-                return parseDocument(root, baseDirectory);
+                FileNames files(baseDirectory, packagePath);
+                return parseDocument(root, files);
             }
             catch (const SceneLoadError &)
             {
@@ -732,7 +812,7 @@ namespace gitstar
             }
         }
 
-        SceneFile loadSceneFile(const std::string &path)
+        SceneFile loadSceneFile(const std::string &path, const std::vector<std::string> &packagePath)
         {
             std::ifstream in(path, std::ios::binary);
             if (!in)
@@ -742,7 +822,7 @@ namespace gitstar
             std::ostringstream content;
             content << in.rdbuf();
             const std::string base = std::filesystem::path(path).parent_path().string();
-            return parseSceneYaml(content.str(), base.empty() ? "." : base);
+            return parseSceneYaml(content.str(), base.empty() ? "." : base, packagePath);
         }
     }  // namespace scene
 }  // namespace gitstar

@@ -85,7 +85,7 @@ namespace gitstar
                 throw std::invalid_argument("problem: unknown scene '" + nameOrFile + "' (expected " + known +
                                             " or a .yaml scene file)");
             }
-            SceneFile file = loadSceneFile(nameOrFile);
+            SceneFile file = loadSceneFile(nameOrFile, packagePath);
             const auto slash = nameOrFile.find_last_of('/');
             const std::string base = slash == std::string::npos ? "." : nameOrFile.substr(0, slash);
             return std::make_shared<const SceneProblem>(std::move(file), base, packagePath);
