@@ -26,6 +26,7 @@
 #include "gitstar/planner/bench/Statistics.h"
 #include "gitstar/planner/problems/Problem.h"
 #include "gitstar/planner/robot/PackagePath.h"
+#include "gitstar/planner/scene/SceneLoader.h"
 
 namespace
 {
@@ -91,7 +92,7 @@ namespace
         spec.dimension = arguments.dimension;
         spec.instance = static_cast<unsigned int>(arguments.instance);
         spec.resolution = arguments.resolution;
-        // Scene files with package:// URDF meshes find their packages like ROS tools do.
+        // Scene files' package:// names (URDF and object meshes, octrees) find their packages like ROS tools do.
         spec.packagePath = gitstar::robot::packagePathFromEnvironment();
         try
         {
@@ -108,6 +109,11 @@ namespace
                 }
             }
             throw UsageError("--problem: " + message);
+        }
+        catch (const gitstar::scene::SceneLoadError &error)
+        {
+            // A bad scene file is a bad --problem, like a robot that cannot be built from it.
+            throw UsageError("--problem: " + std::string(error.what()));
         }
     }
 

@@ -25,12 +25,29 @@ objects:
     shapes:
       - {type: mesh, vertices: [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], triangles: [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]}
 YAML
+# A seed for package:// names: a package found by name in a real directory (with a path escaping it) and one
+# that is not, so the recursive walk of that directory runs.
+cat > "$WORK/corpus/seed_package_uris.yaml" <<'YAML'
+name: package_uris
+package_path: [/usr/include]
+robot: {type: point, lower: [0, 0], upper: [1, 1]}
+start: [0.1, 0.1]
+goal: [0.9, 0.9]
+objects:
+  - name: walked
+    shapes:
+      - {type: mesh, file: package://no_such_pkg/meshes/part.stl, scale: [1, 1, 1]}
+  - name: direct
+    shapes:
+      - {type: octree, file: package://eigen3/../escape.bt}
+YAML
 
 SOURCES="$REPO/tests/fuzz/scene_loader_fuzz.cpp
          $REPO/planner/src/scene/SceneLoader.cpp $REPO/planner/src/scene/Scene.cpp
          $REPO/planner/src/scene/SceneHash.cpp $REPO/planner/src/scene/Shape.cpp
          $REPO/planner/src/scene/MeshFiles.cpp $REPO/planner/src/scene/PaddedMesh.cpp
-         $REPO/planner/src/scene/PaddedOctree.cpp $REPO/planner/src/robot/BuiltinArm.cpp"
+         $REPO/planner/src/scene/PaddedOctree.cpp $REPO/planner/src/robot/BuiltinArm.cpp
+         $REPO/planner/src/robot/PackagePath.cpp"
 if [ ! -x "$WORK/scene_loader_fuzz" ] || [ -n "$(find $SOURCES -newer "$WORK/scene_loader_fuzz")" ]; then
   # shellcheck disable=SC2086
   clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \

@@ -229,3 +229,43 @@ TEST_F(BenchCli, SceneMeshesFindTheirPackagesThroughTheEnvironment)
     EXPECT_EQ(viaGitstar.exitCode, 0) << viaGitstar.err;
     EXPECT_NE(viaGitstar.out.find("rrtconnect"), std::string::npos) << viaGitstar.out;
 }
+
+TEST_F(BenchCli, SceneObjectMeshesFindNestedPackagesThroughTheEnvironment)
+{
+    // An obstacle mesh named package://crate_description/..., a package two levels below the workspace's src/
+    // (found by its package.xml) that only ROS_PACKAGE_PATH names.
+    const std::filesystem::path package = directory_ / "ws/src/vendor/crate_description";
+    std::filesystem::create_directories(package / "meshes");
+    std::filesystem::create_directories(directory_ / "task");
+    std::ofstream(package / "package.xml") << "<package format=\"3\"><name>crate_description</name></package>\n";
+    std::ofstream(package / "meshes/tetra.stl")
+        << "solid t\nfacet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n"
+           "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 0 0 1\nvertex 1 0 0\nendloop\nendfacet\n"
+           "endsolid t\n";
+    const std::filesystem::path scene = directory_ / "task/scene.yaml";
+    std::ofstream(scene) << "robot: {type: point, lower: [0, 0], upper: [1, 1]}\nstart: [0.1, 0.1]\ngoal: [0.9, 0.9]\n"
+                            "objects:\n  - name: crate\n    pose: {position: [5, 5, 5]}\n"
+                            "    shapes: [{type: mesh, file: 'package://crate_description/meshes/tetra.stl'}]\n";
+    const std::string arguments = "--problem " + scene.string() + " --planners rrtconnect --runs 1 --time 0.2";
+
+    const std::string gitstarPath = std::getenv("GITSTAR_PACKAGE_PATH") ? std::getenv("GITSTAR_PACKAGE_PATH") : "";
+    const std::string rosPath = std::getenv("ROS_PACKAGE_PATH") ? std::getenv("ROS_PACKAGE_PATH") : "";
+    ::unsetenv("GITSTAR_PACKAGE_PATH");
+    ::unsetenv("ROS_PACKAGE_PATH");
+    const Outcome missing = run(arguments);
+    ::setenv("ROS_PACKAGE_PATH", (directory_ / "ws/src").c_str(), 1);
+    const Outcome viaRos = run(arguments);
+    for (const auto &[name, value] :
+         {std::make_pair("GITSTAR_PACKAGE_PATH", gitstarPath), std::make_pair("ROS_PACKAGE_PATH", rosPath)})
+    {
+        value.empty() ? ::unsetenv(name) : ::setenv(name, value.c_str(), 1);
+    }
+
+    EXPECT_EQ(missing.exitCode, 2);
+    EXPECT_NE(missing.err.find("object 'crate': field 'shapes[0].file': mesh "
+                               "'package://crate_description/meshes/tetra.stl': package 'crate_description' not found"),
+              std::string::npos)
+        << missing.err;
+    EXPECT_EQ(viaRos.exitCode, 0) << viaRos.err;
+    EXPECT_NE(viaRos.out.find("rrtconnect"), std::string::npos) << viaRos.out;
+}

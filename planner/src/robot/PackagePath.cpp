@@ -123,13 +123,16 @@ namespace gitstar
             }
 
             /** The visible subdirectories of a directory (symbolic links to directories included), sorted by
-                name so that the walk and its answer do not depend on the file system's listing order. */
-            std::vector<std::filesystem::path> visibleSubdirectories(const std::filesystem::path &directory)
+                name so that the walk and its answer do not depend on the file system's listing order. Listing
+                stops after more than atMost, so one huge directory cannot hold the walk up either. */
+            std::vector<std::filesystem::path> visibleSubdirectories(const std::filesystem::path &directory,
+                                                                     std::size_t atMost)
             {
                 std::vector<std::filesystem::path> children;
                 std::error_code error;
                 std::filesystem::directory_iterator it(directory, error);
-                for (; !error && it != std::filesystem::directory_iterator(); it.increment(error))
+                for (; !error && it != std::filesystem::directory_iterator() && children.size() <= atMost;
+                     it.increment(error))
                 {
                     const std::string name = it->path().filename().string();
                     std::error_code typeError;
@@ -188,14 +191,18 @@ namespace gitstar
             {
                 const auto [directory, depth] = pending.front();
                 pending.pop_front();
-                for (const std::filesystem::path &child : visibleSubdirectories(directory))
+                const std::size_t remaining = limits_.maxDirectories - visited;
+                const std::vector<std::filesystem::path> children = visibleSubdirectories(directory, remaining);
+                if (children.size() > remaining)
                 {
-                    if (visited == limits_.maxDirectories)
-                    {
-                        result.directoryBoundReached = true;
-                        return result;
-                    }
-                    ++visited;
+                    // Stopping before a directory rather than inside it keeps the answer independent of the
+                    // listing order.
+                    result.directoryBoundReached = true;
+                    return result;
+                }
+                visited += children.size();
+                for (const std::filesystem::path &child : children)
+                {
                     std::error_code childError;
                     const std::filesystem::path childReal = std::filesystem::canonical(child, childError);
                     if (childError || !entered.insert(childReal).second)

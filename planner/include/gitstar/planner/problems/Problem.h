@@ -23,7 +23,8 @@ namespace gitstar
             unsigned int instance{1u};
             /** Validity-checking resolution as a fraction of the space's maximum extent (PDT's 5e-6). */
             double resolution{5e-6};
-            /** Scene files: directories searched for package:// URDF meshes after the file's own package_path.
+            /** Scene files: directories searched for package:// names (URDF meshes, object meshes and octrees)
+                after the file's own package_path lists.
                 gitstar-bench fills it from GITSTAR_PACKAGE_PATH and ROS_PACKAGE_PATH; the server leaves it
                 empty, because it reads no files for clients. */
             std::vector<std::string> packagePath{};

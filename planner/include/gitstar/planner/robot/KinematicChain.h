@@ -27,8 +27,9 @@ namespace gitstar
             std::vector<std::pair<std::string, std::string>> allowedCollisions;
             /** Directory that relative mesh file names are resolved against. */
             std::string meshDirectory{"."};
-            /** Directories searched in order for package://<package>/<path> mesh names (robot::resolvePackageUri):
-                each is a package itself or holds <package>/. Empty: package:// meshes are an error. */
+            /** Directories searched in order for package://<package>/<path> mesh names (robot::PackageResolver):
+                each is a package itself, holds <package>/ or holds its package.xml further below. Empty:
+                package:// meshes are an error. */
             std::vector<std::string> packagePath;
         };
 

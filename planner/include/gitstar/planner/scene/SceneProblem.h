@@ -41,9 +41,9 @@ namespace gitstar
         };
 
         /** A built-in scene by name (see builtinSceneNames()) or a scene file path (ending in .yaml or .yml).
-            packagePath: directories searched for package:// URDF meshes after the file's own package_path
-            (tools pass robot::packagePathFromEnvironment()). Throws std::invalid_argument naming the problem,
-            or SceneLoadError for a bad file. */
+            packagePath: directories searched for package:// names (URDF meshes, object meshes and octrees)
+            after the file's own package_path lists (tools pass robot::packagePathFromEnvironment()). Throws
+           std::invalid_argument naming the problem, or SceneLoadError for a bad file. */
         problems::ProblemPtr makeSceneProblem(const std::string &nameOrFile,
                                               const std::vector<std::string> &packagePath = {});
     }  // namespace scene
