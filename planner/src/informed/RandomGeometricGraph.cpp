@@ -9,6 +9,8 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/GeometricEquations.h>
 
+#include "gitstar/planner/informed/GuidedInformedSampler.h"
+#include "gitstar/planner/informed/GuidedPathLengthObjective.h"
 #include "gitstar/planner/informed/SeededPathLengthSampler.h"
 
 namespace gitstar
@@ -266,6 +268,12 @@ namespace gitstar
                         goals.push_back(states_[goal].raw);
                     }
                     sampler_ = std::make_shared<SeededPathLengthSampler>(pdef_, kSamplerMaxCalls, starts, goals, *rng_);
+                    // The objective's own allocator would wrap OMPL's sampler; wrap ours the same way.
+                    if (const auto *guided = dynamic_cast<const GuidedPathLengthObjective *>(objective_.get()))
+                    {
+                        sampler_ =
+                            std::make_shared<GuidedInformedSampler>(pdef_, kSamplerMaxCalls, sampler_, guided->guide());
+                    }
                 }
                 else
                 {
