@@ -47,6 +47,7 @@ namespace
         std::string planners{"gitstar,eitstar,rrtconnect,bitstar,abitstar,aitstar"};
         std::string heuristic;
         bool noPotentialField{false};
+        bool noSamplingGuide{false};
         bool noDynamicImportance{false};
         bool noAdaptiveInflation{false};
         bool noAdaptiveTruncation{false};
@@ -94,6 +95,7 @@ namespace
         spec.resolution = arguments.resolution;
         // Scene files' package:// names (URDF and object meshes, octrees) find their packages like ROS tools do.
         spec.packagePath = gitstar::robot::packagePathFromEnvironment();
+        spec.samplingGuide = !arguments.noSamplingGuide;
         try
         {
             return gitstar::problems::makeProblem(spec);
@@ -330,6 +332,8 @@ int main(int argc, char **argv)
     app.add_flag("--no-adaptive-inflation", arguments.noAdaptiveInflation,
                  "gitstar: inflation 1 after the first solution, as EIT*");
     app.add_flag("--no-adaptive-truncation", arguments.noAdaptiveTruncation, "gitstar: no truncation, as EIT*");
+    app.add_flag("--no-sampling-guide", arguments.noSamplingGuide,
+                 "scenes: plan without the file's goal_approach / start_retreat waypoints");
     app.add_option("--runs", arguments.runs, "runs per planner, seeds seed .. seed + runs - 1")->capture_default_str();
     CLI::Option *timeOption = app.add_option("--time", time, "budget per run in seconds (default: the paper's)");
     app.add_option("--seed", arguments.seed, "seed of the first run")->capture_default_str();

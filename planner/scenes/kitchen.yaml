@@ -7,6 +7,8 @@ robot:
   urdf: builtin:panda7
 start: [-1.503976, -1.515832, 1.362064, -1.926050, -0.632356, 3.492494, 0.078594]
 goal: [-0.275348, 0.042237, -0.246830, -1.472101, 1.481007, 2.617328, 2.471723]
+# The hand leaves the oven through its door, along -x, before it turns to the shelf (docs/scenes.md).
+start_retreat: {link: panda_tcp, direction: [-1, 0, 0], distance: 0.2}
 objects:
   - name: floor
     shapes:

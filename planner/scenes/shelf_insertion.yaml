@@ -8,6 +8,9 @@ robot:
   urdf: builtin:panda7
 start: [0.981971, 1.315985, -1.384311, -1.574397, 0.030738, 0.571316, 0.790047]
 goal: [0.629857, -0.277999, -0.668891, -1.779544, -2.217082, 3.166377, -0.310011]
+# The hand slides into the slot along +x, as it would under MoveIt's Cartesian approach; the planners get these
+# 8 cm as waypoints, without which EIT* connects the slot in about 40 % of 5 s runs (docs/scenes.md).
+goal_approach: {link: panda_tcp, direction: [1, 0, 0], distance: 0.08}
 objects:
   - name: floor
     shapes:

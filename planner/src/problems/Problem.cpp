@@ -90,7 +90,13 @@ namespace gitstar
             if (namesScene(spec.name))
             {
                 // The robot's own model fixes the dimension and the collision resolution of a scene.
-                return scene::makeSceneProblem(spec.name, spec.packagePath);
+                ProblemPtr problem = scene::makeSceneProblem(spec.name, spec.packagePath);
+                const auto *sceneProblem = dynamic_cast<const scene::SceneProblem *>(problem.get());
+                if (!spec.samplingGuide && sceneProblem != nullptr)
+                {
+                    return sceneProblem->withoutGuide();
+                }
+                return problem;
             }
             const std::vector<std::string> known = builtinProblemNames();
             bool isKnown = false;

@@ -65,6 +65,9 @@ robot:
   urdf: builtin:panda7
 start: [0.981971, 1.315985, -1.384311, -1.574397, 0.030738, 0.571316, 0.790047]
 goal: [0.629857, -0.277999, -0.668891, -1.779544, -2.217082, 3.166377, -0.310011]
+# The hand slides into the slot along +x, as it would under MoveIt's Cartesian approach; the planners get these
+# 8 cm as waypoints, without which EIT* connects the slot in about 40 % of 5 s runs (docs/scenes.md).
+goal_approach: {link: panda_tcp, direction: [1, 0, 0], distance: 0.08}
 objects:
   - name: floor
     shapes:
@@ -126,6 +129,8 @@ robot:
   urdf: builtin:panda7
 start: [-1.503976, -1.515832, 1.362064, -1.926050, -0.632356, 3.492494, 0.078594]
 goal: [-0.275348, 0.042237, -0.246830, -1.472101, 1.481007, 2.617328, 2.471723]
+# The hand leaves the oven through its door, along -x, before it turns to the shelf (docs/scenes.md).
+start_retreat: {link: panda_tcp, direction: [-1, 0, 0], distance: 0.2}
 objects:
   - name: floor
     shapes:

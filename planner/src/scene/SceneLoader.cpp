@@ -721,11 +721,47 @@ namespace gitstar
                 }
             }
 
+            LinearMotionSpec linearMotion(const YAML::Node &node, const Where &where)
+            {
+                requireMap(node, where, {"link", "direction", "frame", "distance"});
+                for (const char *key : {"link", "direction", "distance"})
+                {
+                    if (!node[key])
+                    {
+                        (where / key).fail("missing");
+                    }
+                }
+                LinearMotionSpec motion;
+                motion.link = text(node["link"], where / "link");
+                const Eigen::Vector3d direction = vector3(node["direction"], where / "direction");
+                if (!(direction.norm() > 1e-9))
+                {
+                    (where / "direction").fail("must not be the zero vector");
+                }
+                motion.direction = direction.normalized();
+                if (node["frame"])
+                {
+                    const std::string frame = text(node["frame"], where / "frame");
+                    if (frame != "world" && frame != "link")
+                    {
+                        (where / "frame").fail("unknown frame '" + frame + "' (expected world or link)");
+                    }
+                    motion.inLinkFrame = frame == "link";
+                }
+                motion.distance = positive(node["distance"], where / "distance");
+                if (motion.distance > 1.0)
+                {
+                    (where / "distance").fail("must be at most 1 m, got " + node["distance"].Scalar());
+                }
+                return motion;
+            }
+
             SceneFile parseDocument(const YAML::Node &root, FileNames &files)
             {
                 const Where top;
                 requireMap(root, Where{"", "(top level)"},
-                           {"name", "budget", "resolution", "package_path", "robot", "start", "goal", "objects"});
+                           {"name", "budget", "resolution", "package_path", "robot", "start", "goal", "goal_approach",
+                            "start_retreat", "objects"});
                 SceneFile file;
                 // First: the robot's and the objects' file names may be package:// names.
                 if (const YAML::Node list = root["package_path"])
@@ -763,6 +799,19 @@ namespace gitstar
                 {
                     (top / "goal")
                         .fail("must have as many values as start (" + std::to_string(file.start.size()) + ")");
+                }
+                for (const char *key : {"goal_approach", "start_retreat"})
+                {
+                    if (!root[key])
+                    {
+                        continue;
+                    }
+                    if (file.robot.type != "chain")
+                    {
+                        (top / key).fail("only a chain robot has links to move along a line");
+                    }
+                    (key == std::string("goal_approach") ? file.goalApproach : file.startRetreat) =
+                        linearMotion(root[key], top / key);
                 }
                 std::vector<SceneObject> objects;
                 if (const YAML::Node list = root["objects"])

@@ -28,6 +28,9 @@ namespace gitstar
                 gitstar-bench fills it from GITSTAR_PACKAGE_PATH and ROS_PACKAGE_PATH; the server leaves it
                 empty, because it reads no files for clients. */
             std::vector<std::string> packagePath{};
+            /** Scenes: give the planners the file's goal_approach / start_retreat waypoints (SceneProblem).
+                gitstar-bench --no-sampling-guide clears it to measure the planners without them. */
+            bool samplingGuide{true};
         };
 
         /** A planning problem that can hand out any number of independent, ready-to-plan SimpleSetups. It is

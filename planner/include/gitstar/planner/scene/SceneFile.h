@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -50,6 +51,21 @@ namespace gitstar
             std::vector<std::pair<std::vector<double>, std::vector<double>>> boxes;
         };
 
+        /** A straight-line move of one link of a chain robot right next to the start or the goal, like
+            MoveIt's grasp approach and retreat: the link's origin travels `distance` metres along `direction`
+            with its orientation fixed. SceneProblem turns it into joint-space waypoints that the planners draw
+            as their first samples, which is how a 5 mm slot becomes reachable from the first batch. */
+        struct LinearMotionSpec
+        {
+            std::string link;
+            /** Unit vector. For a goal approach the direction the link moves in while arriving at the goal, for a
+                start retreat the direction it moves in while leaving the start. */
+            Eigen::Vector3d direction{Eigen::Vector3d::UnitX()};
+            /** Whether direction is in the world frame or in the link's own frame at the root configuration. */
+            bool inLinkFrame{false};
+            double distance{0.0};
+        };
+
         /** Everything a scene file describes: obstacles, robot, start, goal and planning settings. */
         struct SceneFile
         {
@@ -59,6 +75,9 @@ namespace gitstar
             /** Start and goal in the robot's state coordinates (joint values; x y yaw; x y z qw qx qy qz; R^n). */
             std::vector<double> start;
             std::vector<double> goal;
+            /** Optional guides for the planners' samplers (goal_approach, start_retreat). */
+            std::optional<LinearMotionSpec> goalApproach;
+            std::optional<LinearMotionSpec> startRetreat;
             /** Planning time the task is meant for, in seconds. */
             double budget{5.0};
             /** Motion checking resolution in metres: no point of the robot moves further between two checked

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "gitstar/planner/informed/SamplingGuide.h"
 #include "gitstar/planner/problems/Problem.h"
 #include "gitstar/planner/robot/RobotModel.h"
 #include "gitstar/planner/scene/BuiltinScenes.h"
@@ -19,7 +20,8 @@ namespace gitstar
         class SceneProblem : public problems::Problem
         {
         public:
-            /** Throws std::invalid_argument if the robot cannot be built or start/goal have the wrong size.
+            /** Throws std::invalid_argument if the robot cannot be built, start/goal have the wrong size or a
+                goal_approach / start_retreat cannot be followed collision-free.
                 packagePath is searched for package:// meshes after the file's own package_path. */
             SceneProblem(SceneFile file, const std::string &baseDirectory,
                          const std::vector<std::string> &packagePath = {});
@@ -33,11 +35,19 @@ namespace gitstar
             const SceneFile &file() const { return file_; }
             const FclGeometryPtr &geometry() const { return geometry_; }
             const robot::RobotModelPtr &robot() const { return robot_; }
+            /** Waypoints of the file's goal_approach and start_retreat (empty without them): makeSetup() gives
+                them to every planner through a GuidedPathLengthObjective and the state space's sampler. */
+            const informed::SamplingGuidePtr &guide() const { return guide_; }
+
+            /** The same problem (sharing geometry and robot) without goal_approach and start_retreat, for
+                measuring what the guide is worth. */
+            problems::ProblemPtr withoutGuide() const;
 
         private:
             SceneFile file_;
             FclGeometryPtr geometry_;
             robot::RobotModelPtr robot_;
+            informed::SamplingGuidePtr guide_;
         };
 
         /** A built-in scene by name (see builtinSceneNames()) or a scene file path (ending in .yaml or .yml).
