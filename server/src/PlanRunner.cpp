@@ -16,6 +16,8 @@
 #include <spdlog/spdlog.h>
 
 #include "gitstar/planner/bench/PlannerFactory.h"
+#include "gitstar/planner/informed/GuidedPathLengthObjective.h"
+#include "gitstar/planner/informed/GuidedStateSampler.h"
 #include "gitstar/server/Validation.h"
 
 namespace ob = ompl::base;
@@ -535,7 +537,33 @@ namespace gitstar
                 auto pdef = std::make_shared<ob::ProblemDefinition>(si);
                 pdef->addStartState(start);
                 pdef->setGoal(goal);
-                auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+                // A built-in scene's sampling guide (goal_approach, start_retreat) holds only for the scene's
+                // own start and goal; the context's space keeps no guide from an earlier request.
+                informed::SamplingGuidePtr guide;
+                if (const auto *guided = dynamic_cast<const informed::GuidedPathLengthObjective *>(
+                        setup->getProblemDefinition()->getOptimizationObjective().get()))
+                {
+                    guide = guided->guide();
+                    if (job.start)
+                    {
+                        guide = guide->without(informed::GuideAnchor::Start);
+                    }
+                    if (!job.goals.empty())
+                    {
+                        guide = guide->without(informed::GuideAnchor::Goal);
+                    }
+                }
+                std::shared_ptr<ob::OptimizationObjective> objective;
+                if (guide && !guide->empty())
+                {
+                    objective = std::make_shared<informed::GuidedPathLengthObjective>(si, guide);
+                    informed::GuidedStateSampler::install(*space, guide);
+                }
+                else
+                {
+                    objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+                    space->clearStateSamplerAllocator();
+                }
                 const double threshold = job.request.cost_threshold();
                 // OMPL's objectives are satisfied by costs strictly below the threshold; the API says "at most".
                 objective->setCostThreshold(ob::Cost(
