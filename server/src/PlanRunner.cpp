@@ -18,6 +18,7 @@
 #include "gitstar/planner/bench/PlannerFactory.h"
 #include "gitstar/planner/informed/GuidedPathLengthObjective.h"
 #include "gitstar/planner/informed/GuidedStateSampler.h"
+#include "gitstar/planner/scene/LinearMotionGuide.h"
 #include "gitstar/server/Validation.h"
 
 namespace ob = ompl::base;
@@ -538,31 +539,76 @@ namespace gitstar
                 pdef->addStartState(start);
                 pdef->setGoal(goal);
                 // A built-in scene's sampling guide (goal_approach, start_retreat) holds only for the scene's
-                // own start and goal; the context's space keeps no guide from an earlier request.
-                informed::SamplingGuidePtr guide;
+                // own start and goal; the request's own approaches and retreat join what is left of it.
+                std::vector<informed::GuidePath> guidePaths;
                 if (const auto *guided = dynamic_cast<const informed::GuidedPathLengthObjective *>(
                         setup->getProblemDefinition()->getOptimizationObjective().get()))
                 {
-                    guide = guided->guide();
+                    informed::SamplingGuidePtr builtin = guided->guide();
                     if (job.start)
                     {
-                        guide = guide->without(informed::GuideAnchor::Start);
+                        builtin = builtin->without(informed::GuideAnchor::Start);
                     }
                     if (!job.goals.empty())
                     {
-                        guide = guide->without(informed::GuideAnchor::Goal);
+                        builtin = builtin->without(informed::GuideAnchor::Goal);
+                    }
+                    guidePaths = builtin->paths();
+                }
+                const auto startReals = toReals(space, start.get());
+                auto addLinearMotion = [&](const scene::LinearMotionSpec &spec, const std::string &field,
+                                           informed::GuideAnchor anchor, const std::vector<double> &root)
+                {
+                    try
+                    {
+                        guidePaths.push_back(
+                            scene::linearMotionGuidePath(spec, field, anchor, root, *job.world->chainRobot(), *si));
+                    }
+                    catch (const scene::LinearMotionError &error)
+                    {
+                        // A line the arm cannot follow is a goal it cannot reach that way; a blocked one is a
+                        // collision of the root it leaves from.
+                        message = error.what();
+                        const bool collides = error.reason() == scene::LinearMotionError::Reason::Collides;
+                        throw v1::ResultCode(!collides                                ? v1::GOAL_UNREACHABLE
+                                             : anchor == informed::GuideAnchor::Start ? v1::START_IN_COLLISION
+                                                                                      : v1::GOAL_IN_COLLISION);
+                    }
+                };
+                if (job.startRetreat)
+                {
+                    addLinearMotion(*job.startRetreat, "start_retreat", informed::GuideAnchor::Start, startReals);
+                }
+                for (std::size_t i = 0; i < usable.size(); ++i)
+                {
+                    if (usable[i].approach)
+                    {
+                        addLinearMotion(*usable[i].approach, "goals[" + std::to_string(usableIndex[i]) + "].approach",
+                                        informed::GuideAnchor::Goal, usable[i].center);
                     }
                 }
+                // The context's space keeps no guide from an earlier request, and always counts its samples.
+                auto samplesCount = context->samples;
                 std::shared_ptr<ob::OptimizationObjective> objective;
-                if (guide && !guide->empty())
+                if (!guidePaths.empty())
                 {
+                    auto guide = std::make_shared<const informed::SamplingGuide>(std::move(guidePaths));
                     objective = std::make_shared<informed::GuidedPathLengthObjective>(si, guide);
-                    informed::GuidedStateSampler::install(*space, guide);
+                    space->setStateSamplerAllocator(
+                        [guide, samplesCount](const ob::StateSpace *owner) -> ob::StateSamplerPtr
+                        {
+                            return std::make_shared<CountingSampler>(
+                                owner, std::make_shared<informed::GuidedStateSampler>(owner, guide), samplesCount);
+                        });
                 }
                 else
                 {
                     objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
-                    space->clearStateSamplerAllocator();
+                    space->setStateSamplerAllocator(
+                        [samplesCount](const ob::StateSpace *owner) -> ob::StateSamplerPtr {
+                            return std::make_shared<CountingSampler>(owner, owner->allocDefaultStateSampler(),
+                                                                     samplesCount);
+                        });
                 }
                 const double threshold = job.request.cost_threshold();
                 // OMPL's objectives are satisfied by costs strictly below the threshold; the API says "at most".
@@ -570,7 +616,6 @@ namespace gitstar
                     threshold > 0.0 ? std::nextafter(threshold, std::numeric_limits<double>::infinity()) : 0.0));
                 pdef->setOptimizationObjective(objective);
 
-                const auto startReals = toReals(space, start.get());
                 // The callback's states may be goal-to-start and may omit the endpoints (RRT* does both); turn
                 // them into a start-to-goal path with both ends.
                 auto normalise = [&, goal](Waypoints waypoints)

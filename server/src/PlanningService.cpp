@@ -353,6 +353,46 @@ namespace gitstar
             return evaluations_.start(context, request, response);
         }
 
+        namespace
+        {
+            /** A request's approach or retreat for the robot of world, refused if the robot has no such link. */
+            grpc::Status resolveLinearMotion(const v1::LinearMotion &motion, const std::string &field,
+                                             const PlanningWorld &world, std::optional<scene::LinearMotionSpec> &spec)
+            {
+                const auto robot = world.chainRobot();
+                if (!robot)
+                {
+                    return invalidField(field, "the robot of " + world.label() +
+                                                   " has no links; approach and retreat need a chain robot");
+                }
+                const robot::KinematicChain &chain = *robot->chain();
+                if (chain.linkIndex(motion.link()) < 0)
+                {
+                    // A long URDF would make a long message; a few names show what the robot calls its links.
+                    constexpr std::size_t shown = 16;
+                    std::string names;
+                    for (std::size_t i = 0; i < chain.links().size() && i < shown; ++i)
+                    {
+                        names += (names.empty() ? "" : ", ") + chain.links()[i].name;
+                    }
+                    if (chain.links().size() > shown)
+                    {
+                        names += ", ...";
+                    }
+                    return invalidField(field + ".link",
+                                        "the robot has no link '" + motion.link() + "' (it has " + names + ")");
+                }
+                scene::LinearMotionSpec converted;
+                converted.link = motion.link();
+                converted.direction =
+                    Eigen::Vector3d(motion.direction(0), motion.direction(1), motion.direction(2)).normalized();
+                converted.inLinkFrame = motion.link_frame();
+                converted.distance = motion.distance();
+                spec = std::move(converted);
+                return grpc::Status::OK;
+            }
+        }  // namespace
+
         grpc::Status PlanningService::resolve(const v1::PlanRequest &request, PlanJob &job)
         {
             // Planner and heuristic.
@@ -549,11 +589,29 @@ namespace gitstar
                     }
                     spec.tolerance = goal.joint_region().tolerance();
                 }
+                if (goal.has_approach())
+                {
+                    if (auto status =
+                            resolveLinearMotion(goal.approach(), field + ".approach", *job.world, spec.approach);
+                        !status.ok())
+                    {
+                        return status;
+                    }
+                }
                 job.goals.push_back(std::move(spec));
             }
             if (job.goals.empty() && !job.world->hasDefaultQuery())
             {
                 return invalidField("goals", "is empty; give at least one goal");
+            }
+            if (request.has_start_retreat())
+            {
+                if (auto status =
+                        resolveLinearMotion(request.start_retreat(), "start_retreat", *job.world, job.startRetreat);
+                    !status.ok())
+                {
+                    return status;
+                }
             }
             return grpc::Status::OK;
         }

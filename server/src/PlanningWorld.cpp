@@ -5,6 +5,8 @@
 #include <fcl/geometry/shape/sphere.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include "gitstar/planner/scene/SceneProblem.h"
+
 namespace gitstar
 {
     namespace server
@@ -38,6 +40,15 @@ namespace gitstar
                 const std::vector<std::string> &jointNames() const override { return jointNames_; }
                 ompl::geometric::SimpleSetupPtr makeSetup() const override { return problem_->makeSetup(); }
                 bool hasDefaultQuery() const override { return true; }
+
+                std::shared_ptr<const robot::ChainRobot> chainRobot() const override
+                {
+                    // The built-in arm scenes are scene problems with a chain; the hypercube problems have none.
+                    const auto *sceneProblem = dynamic_cast<const scene::SceneProblem *>(problem_.get());
+                    return sceneProblem != nullptr
+                               ? std::dynamic_pointer_cast<const robot::ChainRobot>(sceneProblem->robot())
+                               : nullptr;
+                }
 
             private:
                 problems::ProblemPtr problem_;

@@ -183,6 +183,7 @@ namespace gitstar
                 const std::string &label() const override { return label_; }
                 const std::vector<std::string> &jointNames() const override { return jointNames_; }
                 bool hasDefaultQuery() const override { return false; }
+                std::shared_ptr<const robot::ChainRobot> chainRobot() const override { return robot_; }
 
                 ompl::geometric::SimpleSetupPtr makeSetup() const override
                 {

@@ -391,6 +391,47 @@ namespace gitstar
             return grpc::Status::OK;
         }
 
+        namespace
+        {
+            /** A goal approach or start retreat, as far as the request alone tells: whether the robot can have
+                links at all, the link name's size, the direction and the distance. The link itself is looked up
+                once the robot is known (PlanningService::resolve). */
+            grpc::Status checkLinearMotion(const v1::LinearMotion &motion, const std::string &field,
+                                           const v1::PlanRequest &request)
+            {
+                if (request.robot().has_point())
+                {
+                    return invalidField(field,
+                                        "the point robot has no links; approach and retreat need a chain "
+                                        "robot (robot.builtin or robot.urdf)");
+                }
+                if (motion.link().empty())
+                {
+                    return invalidField(field + ".link", "is empty; name a link of the robot");
+                }
+                if (motion.link().size() > 256)
+                {
+                    return invalidField(field + ".link", "is longer than 256 bytes");
+                }
+                bool allFinite = motion.direction_size() == 3;
+                double squaredNorm = 0.0;
+                for (int i = 0; allFinite && i < 3; ++i)
+                {
+                    allFinite = finite(motion.direction(i));
+                    squaredNorm += motion.direction(i) * motion.direction(i);
+                }
+                if (!allFinite || !(squaredNorm > 0.0) || !finite(squaredNorm))
+                {
+                    return invalidField(field + ".direction", "must have 3 finite values, not all zero");
+                }
+                if (!finite(motion.distance()) || motion.distance() <= 0.0 || motion.distance() > 1.0)
+                {
+                    return invalidField(field + ".distance", "must be in (0, 1] metres");
+                }
+                return grpc::Status::OK;
+            }
+        }  // namespace
+
         grpc::Status validatePlanRequest(const v1::PlanRequest &request, const RequestLimits &limits)
         {
             if (request.request_id().size() > limits.maxRequestIdBytes)
@@ -489,6 +530,21 @@ namespace gitstar
                         break;
                     case v1::Goal::KIND_NOT_SET:
                         return invalidField(field, "no goal kind set (joint_configuration or joint_region)");
+                }
+                if (goal.has_approach())
+                {
+                    if (auto status = checkLinearMotion(goal.approach(), field + ".approach", request); !status.ok())
+                    {
+                        return status;
+                    }
+                }
+            }
+
+            if (request.has_start_retreat())
+            {
+                if (auto status = checkLinearMotion(request.start_retreat(), "start_retreat", request); !status.ok())
+                {
+                    return status;
                 }
             }
 

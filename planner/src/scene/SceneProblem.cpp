@@ -1,94 +1,19 @@
 #include "gitstar/planner/scene/SceneProblem.h"
 
-#include <algorithm>
-#include <sstream>
 #include <stdexcept>
 
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 
 #include "gitstar/planner/informed/GuidedPathLengthObjective.h"
 #include "gitstar/planner/informed/GuidedStateSampler.h"
-#include "gitstar/planner/robot/CartesianPath.h"
-#include "gitstar/planner/robot/ChainRobot.h"
 #include "gitstar/planner/scene/BuiltinScenes.h"
+#include "gitstar/planner/scene/LinearMotionGuide.h"
 #include "gitstar/planner/scene/SceneLoader.h"
 
 namespace gitstar
 {
     namespace scene
     {
-        namespace
-        {
-            std::string millimetres(double metres)
-            {
-                std::ostringstream out;
-                out.precision(3);
-                out << metres * 1000.0 << " mm";
-                return out.str();
-            }
-
-            /** The waypoints of one straight-line move, checked collision-free, in the order away from the root. */
-            informed::GuidePath linearMotionPath(const LinearMotionSpec &spec, const std::string &field,
-                                                 informed::GuideAnchor anchor, const std::vector<double> &root,
-                                                 const robot::RobotModel &robot, const ompl::base::SpaceInformation &si)
-            {
-                const auto *chainRobot = dynamic_cast<const robot::ChainRobot *>(&robot);
-                if (chainRobot == nullptr)
-                {
-                    throw std::invalid_argument(field + ": only a chain robot has links to move along a line");
-                }
-                const robot::KinematicChain &chain = *chainRobot->chain();
-                const int link = chain.linkIndex(spec.link);
-                if (link < 0)
-                {
-                    std::string names;
-                    for (const auto &candidate : chain.links())
-                    {
-                        names += (names.empty() ? "" : ", ") + candidate.name;
-                    }
-                    throw std::invalid_argument(field + ".link: the robot has no link '" + spec.link + "' (it has " +
-                                                names + ")");
-                }
-                Eigen::Vector3d direction = spec.direction;
-                if (spec.inLinkFrame)
-                {
-                    std::vector<Eigen::Isometry3d> frames(chain.links().size());
-                    chain.forwardKinematics(root.data(), frames.data());
-                    direction = frames[static_cast<std::size_t>(link)].linear() * direction;
-                }
-                // An approach arrives at the goal along the direction, so its waypoints lie behind the goal.
-                const double sign = anchor == informed::GuideAnchor::Goal ? -1.0 : 1.0;
-                const robot::StraightLineOptions options;
-                std::vector<std::vector<double>> line;
-                try
-                {
-                    line = robot::followStraightLine(chain, root, static_cast<std::size_t>(link),
-                                                     sign * spec.distance * direction, options);
-                }
-                catch (const std::invalid_argument &error)
-                {
-                    throw std::invalid_argument(field + ": " + error.what());
-                }
-                const std::string rootName = anchor == informed::GuideAnchor::Goal ? "goal" : "start";
-                ompl::base::ScopedState<> previous(si.getStateSpace()), current(si.getStateSpace());
-                robot.toState(line.front(), si, previous.get());
-                informed::GuidePath path{anchor, {}};
-                for (std::size_t i = 1; i < line.size(); ++i)
-                {
-                    robot.toState(line[i], si, current.get());
-                    const double travelled = std::min(spec.distance, static_cast<double>(i) * options.waypointSpacing);
-                    if (!si.isValid(current.get()) || !si.checkMotion(previous.get(), current.get()))
-                    {
-                        throw std::invalid_argument(field + ": the robot collides within " + millimetres(travelled) +
-                                                    " of the " + rootName + " along the line");
-                    }
-                    path.waypoints.push_back(line[i]);
-                    si.copyState(previous.get(), current.get());
-                }
-                return path;
-            }
-        }  // namespace
-
         SceneProblem::SceneProblem(SceneFile file, const std::string &baseDirectory,
                                    const std::vector<std::string> &packagePath)
             : file_(std::move(file)),
@@ -110,13 +35,13 @@ namespace gitstar
                 const ompl::base::SpaceInformationPtr si = robot_->makeSpaceInformation(file_.resolution);
                 if (file_.startRetreat)
                 {
-                    paths.push_back(linearMotionPath(*file_.startRetreat, "start_retreat", informed::GuideAnchor::Start,
-                                                     file_.start, *robot_, *si));
+                    paths.push_back(linearMotionGuidePath(*file_.startRetreat, "start_retreat",
+                                                          informed::GuideAnchor::Start, file_.start, *robot_, *si));
                 }
                 if (file_.goalApproach)
                 {
-                    paths.push_back(linearMotionPath(*file_.goalApproach, "goal_approach", informed::GuideAnchor::Goal,
-                                                     file_.goal, *robot_, *si));
+                    paths.push_back(linearMotionGuidePath(*file_.goalApproach, "goal_approach",
+                                                          informed::GuideAnchor::Goal, file_.goal, *robot_, *si));
                 }
             }
             guide_ = std::make_shared<const informed::SamplingGuide>(std::move(paths));

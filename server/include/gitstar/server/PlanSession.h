@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "gitstar/planner/scene/SceneFile.h"
 #include "gitstar/server/PlanningWorld.h"
 #include "gitstar/v1/planning.pb.h"
 
@@ -32,6 +33,8 @@ namespace gitstar
         {
             std::vector<double> center;
             double tolerance{0.0};
+            /** The request's approach, whose link the robot is known to have; it ends at center. */
+            std::optional<scene::LinearMotionSpec> approach;
         };
 
         /** A validated, resolved request: what a worker needs and nothing it has to look up. */
@@ -45,6 +48,8 @@ namespace gitstar
             std::optional<std::vector<double>> start;
             /** The request's goals in joint order; empty means the world's own. */
             std::vector<GoalSpec> goals;
+            /** The request's start_retreat, whose link the robot is known to have. */
+            std::optional<scene::LinearMotionSpec> startRetreat;
             SteadyClock::time_point received;
             std::int64_t receivedUnixNanos{0};
             /** When the whole request must be done: received + budget, or earlier for a client deadline. */

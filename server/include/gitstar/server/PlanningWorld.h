@@ -7,6 +7,7 @@
 #include <ompl/geometric/SimpleSetup.h>
 
 #include "gitstar/planner/problems/Problem.h"
+#include "gitstar/planner/robot/ChainRobot.h"
 #include "gitstar/server/SceneGeometry.h"
 #include "gitstar/v1/planning.pb.h"
 
@@ -36,6 +37,11 @@ namespace gitstar
 
             /** True if makeSetup() comes with a start and a goal of its own. */
             virtual bool hasDefaultQuery() const = 0;
+
+            /** The robot, when it is a kinematic chain whose links can move along a line (goal approaches, start
+                retreats); null for point robots and the hypercube problems, which have no links. Its toState()
+                fills the states of makeSetup()'s space. */
+            virtual std::shared_ptr<const robot::ChainRobot> chainRobot() const { return nullptr; }
         };
 
         using PlanningWorldPtr = std::shared_ptr<const PlanningWorld>;
