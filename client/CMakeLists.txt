@@ -23,7 +23,7 @@ if(TARGET gitstar-train)
   target_compile_definitions(gitstar-train PRIVATE GITSTAR_HAVE_REMOTE_EVALUATION=1)
 endif()
 
-add_executable(gitstar apps/gitstar_cli.cpp apps/ConnectionFlags.cpp)
+add_executable(gitstar apps/gitstar_cli.cpp apps/ConnectionFlags.cpp apps/LinearMotionFlag.cpp)
 target_link_libraries(gitstar PRIVATE gitstar_client CLI11::CLI11 nlohmann_json::nlohmann_json)
 # dds-echo shares server/dds's subscriber when that library is built (server/ is configured before client/).
 if(TARGET gitstar_dds)

@@ -13,6 +13,7 @@
 
 #include "ConnectionFlags.h"
 #include "DdsEchoCommand.h"
+#include "LinearMotionFlag.h"
 #include "gitstar/client/Client.h"
 
 namespace
@@ -218,6 +219,16 @@ int main(int argc, char **argv)
     plan->add_option("--start", start, "Start configuration, comma-separated");
     plan->add_option("--goal", goals,
                      "Goal configuration, comma-separated, optionally ~TOL for a ball (repeat for any-of goals)");
+    std::vector<std::string> goalApproaches;
+    std::string startRetreat;
+    plan->add_option("--goal-approach", goalApproaches,
+                     std::string("How the link arrives at a goal along a straight line, ") +
+                         gitstar::cli::linearMotionSyntax +
+                         " (direction in the world frame, or the link's with :link; metres in (0, 1]); the i-th "
+                         "applies to the i-th --goal, e.g. panda_tcp:1,0,0:0.08");
+    plan->add_option("--start-retreat", startRetreat,
+                     std::string("How the link leaves the start along a straight line, ") +
+                         gitstar::cli::linearMotionSyntax + ", e.g. panda_tcp:-1,0,0:0.2");
     plan->add_option("--planner", planner, "Planner id, e.g. gitstar, eitstar, rrtconnect, gitstar:paper");
     plan->add_option("--heuristic", heuristic, "Heuristic name or text for planners that take one");
     plan->add_option("--time", time, "Time budget in seconds")->capture_default_str();
@@ -419,6 +430,31 @@ int main(int argc, char **argv)
                 std::cerr << "error: --goal: bad tolerance after '~'\n";
                 return 2;
             }
+        }
+    }
+    if (goalApproaches.size() > goals.size())
+    {
+        std::cerr << "error: --goal-approach: " << goalApproaches.size() << " approaches for " << goals.size()
+                  << " --goal; give one --goal per approach\n";
+        return 2;
+    }
+    for (std::size_t i = 0; i < goalApproaches.size(); ++i)
+    {
+        std::string error;
+        if (!gitstar::cli::parseLinearMotion(goalApproaches[i],
+                                             *request.mutable_goals(static_cast<int>(i))->mutable_approach(), error))
+        {
+            std::cerr << "error: --goal-approach: " << error << "\n";
+            return 2;
+        }
+    }
+    if (!startRetreat.empty())
+    {
+        std::string error;
+        if (!gitstar::cli::parseLinearMotion(startRetreat, *request.mutable_start_retreat(), error))
+        {
+            std::cerr << "error: --start-retreat: " << error << "\n";
+            return 2;
         }
     }
     request.set_planner_id(planner);

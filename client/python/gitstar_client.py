@@ -13,6 +13,9 @@ takes them; see docs/deploy.md §6.
 --velocity-scaling, --acceleration-scaling and --publish-improvements set PlanRequest.trajectory, which a server
 with --dds uses to time the trajectories it publishes (docs/dds.md).
 
+--start-retreat LINK:DX,DY,DZ:DIST[:link] sets PlanRequest.start_retreat: the link leaves the problem's start along
+that straight line (world frame, or the link's with :link; metres), e.g. panda_tcp:-1,0,0:0.2 on kitchen.
+
 Exit status: 0 if the FINAL update says SUCCESS, 3 for another result code, 1 for a gRPC error, 2 for an
 unreadable file or a bad option.
 """
@@ -28,6 +31,22 @@ from gitstar.v1 import planning_pb2, service_pb2, service_pb2_grpc
 def read_bytes(path):
     with open(path, "rb") as source:
         return source.read()
+
+
+def linear_motion(text):
+    """PlanRequest.LinearMotion from LINK:DX,DY,DZ:DIST[:link]; the server checks the ranges."""
+    parts = text.split(":")
+    if len(parts) not in (3, 4) or (len(parts) == 4 and parts[3] != "link") or not parts[0]:
+        raise argparse.ArgumentTypeError(f"expected LINK:DX,DY,DZ:DIST[:link], got '{text}'")
+    try:
+        direction = [float(value) for value in parts[1].split(",")]
+        distance = float(parts[2])
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(f"'{text}': {error}") from None
+    if len(direction) != 3:
+        raise argparse.ArgumentTypeError(f"'{text}': the direction needs 3 values DX,DY,DZ")
+    return planning_pb2.LinearMotion(link=parts[0], direction=direction, distance=distance,
+                                     link_frame=len(parts) == 4)
 
 
 def open_channel(args):
@@ -55,6 +74,8 @@ def main() -> int:
     parser.add_argument("--planner", default="")
     parser.add_argument("--time", type=float, default=1.0)
     parser.add_argument("--request-id", default="python-example")
+    parser.add_argument("--start-retreat", type=linear_motion, metavar="LINK:DX,DY,DZ:DIST[:link]",
+                        help="how a link leaves the start along a straight line, e.g. panda_tcp:-1,0,0:0.2")
     parser.add_argument("--info", action="store_true", help="print GetServerInfo and exit")
     parser.add_argument("--json", action="store_true", help="one JSON object per update")
     parser.add_argument("--tls-ca", help="PEM CA bundle to verify the server with; turns TLS on")
@@ -97,6 +118,8 @@ def main() -> int:
                 planner_id=args.planner,
                 allowed_planning_time=args.time,
             )
+            if args.start_retreat is not None:
+                request.start_retreat.CopyFrom(args.start_retreat)
             if args.velocity_scaling is not None or args.acceleration_scaling is not None \
                     or args.publish_improvements:
                 request.trajectory.velocity_scaling = args.velocity_scaling or 0.0
