@@ -262,6 +262,31 @@ TEST(ServiceSamplingGuide, AnApproachFromAboveHitsTheSlotCeilingAndEndsInGoalInC
     EXPECT_EQ(next.code(), v1::SUCCESS) << next.message();
 }
 
+TEST(ServiceSamplingGuide, LinesThatCannotBeFollowedOrCollideEndThePlanNamingTheField)
+{
+    const auto problem = shelfProblem();
+    ASSERT_TRUE(problem);
+    ServerProcess server({"--workers", "1"});
+    ASSERT_TRUE(server.started());
+
+    // A metre behind the slot is out of the arm's reach: a joint runs into its limit on the way.
+    auto request = inlineShelfRequest(*problem);
+    *request.mutable_goals(0)->mutable_approach() = motion("panda_tcp", {-1, 0, 0}, 1.0);
+    auto final = planToTheEnd(server, request);
+    EXPECT_EQ(final.code(), v1::GOAL_UNREACHABLE) << final.message();
+    EXPECT_EQ(final.message().rfind("goals[0].approach: ", 0), 0u) << final.message();
+    EXPECT_NE(final.message().find("along the line"), std::string::npos) << final.message();
+
+    // The start's hand is inside the lower shelf: leaving upwards, it hits the shelf within a few centimetres.
+    request = inlineShelfRequest(*problem);
+    *request.mutable_start_retreat() = motion("panda_tcp", {0, 0, 1}, 0.05);
+    final = planToTheEnd(server, request);
+    EXPECT_EQ(final.code(), v1::START_IN_COLLISION) << final.message();
+    EXPECT_EQ(final.message().rfind("start_retreat: the robot collides within ", 0), 0u) << final.message();
+    EXPECT_NE(final.message().find("of the start along the line"), std::string::npos) << final.message();
+    EXPECT_EQ(final.path().waypoints_size(), 0);
+}
+
 TEST(ServiceSamplingGuide, RobotsWithoutLinksRefuseApproachesAndRetreats)
 {
     ServerProcess server({"--workers", "1"});
