@@ -3,6 +3,8 @@
 // and the path coming from a scene file's package_path or from GITSTAR_PACKAGE_PATH / ROS_PACKAGE_PATH.
 #include <gtest/gtest.h>
 
+#include "cube_stl.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -27,29 +29,7 @@ namespace
         std::ofstream(path, std::ios::binary) << text;
     }
 
-    /** An ASCII STL of the unit cube centred on the origin, side length size, wound outwards. */
-    std::string cubeStl(double size)
-    {
-        const double h = 0.5 * size;
-        auto corner = [&](int i)
-        {
-            return std::to_string((i & 1) ? h : -h) + " " + std::to_string((i & 2) ? h : -h) + " " +
-                   std::to_string((i & 4) ? h : -h);
-        };
-        const int triangles[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                                      {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-        std::string text = "solid cube\n";
-        for (const auto &t : triangles)
-        {
-            text += "facet normal 0 0 0\n outer loop\n";
-            for (int k = 0; k < 3; ++k)
-            {
-                text += "  vertex " + corner(t[k]) + "\n";
-            }
-            text += " endloop\nendfacet\n";
-        }
-        return text + "endsolid cube\n";
-    }
+    using gitstar_test::cubeStl;
 
     std::string urdfWithMesh(const std::string &meshName)
     {
