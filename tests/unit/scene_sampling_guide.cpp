@@ -149,7 +149,7 @@ goal_approach: {link: tip, direction: [1, 0, 0], distance: 0.1}
         ASSERT_EQ(problem->guide()->paths().size(), 1u);
         const auto &path = problem->guide()->paths().front();
         EXPECT_EQ(path.anchor, informed::GuideAnchor::Goal);
-        ASSERT_EQ(path.waypoints.size(), 16u);  // every 5 mm over 8 cm
+        ASSERT_EQ(path.waypoints.size(), 8u);  // checked every 5 mm, every other one kept
 
         const auto setup = problem->makeSetup();
         const auto si = setup->getSpaceInformation();

@@ -15,6 +15,8 @@ namespace gitstar
     {
         namespace
         {
+            constexpr std::size_t kMaxGuideWaypoints = 8u;
+
             std::string millimetres(double metres)
             {
                 std::ostringstream out;
@@ -86,8 +88,16 @@ namespace gitstar
                                                                   millimetres(travelled) + " of the " + rootName +
                                                                   " along the line");
                 }
-                path.waypoints.push_back(line[i]);
                 si.copyState(previous.get(), current.get());
+            }
+            // Planners connect a sample to its 20-35 nearest neighbours: a chain denser than that would have only
+            // itself as the far end's neighbours, cut off from the free space the line leads to (ABIT* solved
+            // 0 of 1 kitchen runs with 40 waypoints). Keep at most kMaxGuideWaypoints, evenly spread, with the end.
+            const std::size_t checked = line.size() - 1;
+            const std::size_t kept = std::min(checked, kMaxGuideWaypoints);
+            for (std::size_t j = 1; j <= kept; ++j)
+            {
+                path.waypoints.push_back(line[(j * checked + kept - 1) / kept]);
             }
             return path;
         }

@@ -41,8 +41,10 @@ namespace gitstar
         };
 
         /** The waypoints of one straight-line move of a chain robot's link next to `root` (a start for a
-            GuideAnchor::Start retreat, a goal for a GuideAnchor::Goal approach), in the order away from the root,
-            each checked valid and joined to the previous one by a valid motion in si. An approach arrives at the
+            GuideAnchor::Start retreat, a goal for a GuideAnchor::Goal approach), in the order away from the root.
+            The whole line is checked every 5 mm (each configuration valid, each motion between neighbours valid in
+            si); at most 8 of those configurations, evenly spread and ending at the line's end, are kept, so that
+            a planner's nearest neighbours of the far end still reach beyond the line. An approach arrives at the
             goal along spec.direction, so its waypoints lie behind the goal. spec.direction need not be a unit
             vector; spec.distance is in metres.
             Throws LinearMotionError whose message starts with `field` (e.g. "goals[0].approach: the robot
